@@ -1,0 +1,57 @@
+# A thin wrapper: every target installs what is missing, configures, builds and runs.
+# The build itself is CMake (CMakeLists.txt); tests are CTest (tests/).
+JOBS    ?= 2
+BUILD   ?= build
+ASAN    ?= build-asan
+PYTHON  ?= /usr/bin/python3
+CTEST   := env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 ctest
+SOURCES := $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null)
+
+.PHONY: all deps configure build test test-asan validate bench demo format check-format clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+$(BUILD)/build.ninja: | deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+configure: deps $(BUILD)/build.ninja
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+# The default suite: everything but the long validations, then the unit tests under ASan + UBSan.
+test: build
+	cd $(BUILD) && $(CTEST) -j $(JOBS) --output-on-failure -LE 'validation|slow'
+	$(MAKE) test-asan
+
+$(ASAN)/build.ninja: | deps
+	cmake -S . -B $(ASAN) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHAPEFLOW_SANITIZE=ON \
+	      -DSHAPEFLOW_UNIT_TESTS_ONLY=ON
+
+test-asan: deps $(ASAN)/build.ninja
+	cmake --build $(ASAN) -j $(JOBS)
+	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  $(CTEST) -j $(JOBS) --output-on-failure -L unit
+
+validate: build
+	cd $(BUILD) && $(CTEST) -j $(JOBS) --output-on-failure -L 'validation|slow'
+
+bench: build
+	$(BUILD)/bin/bench_shapes --benchmark_counters_tabular=true
+
+demo: build
+	bash studies/shapes/run.sh $(BUILD) $(PYTHON)
+
+format: deps
+	clang-format -i $(SOURCES)
+
+check-format: deps
+	clang-format --dry-run --Werror $(SOURCES)
+
+clean:
+	rm -rf $(BUILD) $(ASAN)

@@ -1,0 +1,33 @@
+#pragma once
+// What every subcommand shares: a case file, `-o DIR`, `--set key=value`, `--print-config`.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/input/case_file.hpp"
+
+namespace shapeflow::cli {
+
+struct CommonOptions {
+  std::string case_file;
+  std::string output_dir;
+  std::vector<std::string> overrides;
+  bool print_config = false;
+};
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+void add_common_options(CLI::App& command, CommonOptions& options);
+
+// Prepares the output folder once the case is valid: creates it and removes a previous
+// summary.json, so that an interrupted re-run never looks finished.
+std::filesystem::path prepare_output_dir(const CommonOptions& options);
+
+Command register_shape_command(CLI::App& app);
+
+}  // namespace shapeflow::cli

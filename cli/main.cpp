@@ -1,0 +1,55 @@
+// shapeflow: one executable, one subcommand per stage of the pipeline. No physics here.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/command.hpp"
+#include "core/error.hpp"
+#include "core/runtime/log.hpp"
+#include "core/runtime/runtime.hpp"
+#include "core/version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace shapeflow;
+  // Arguments after a lone "--" go to PETSc's options database (e.g. -- -ksp_type cg).
+  std::vector<std::string> ours, petsc;
+  bool to_petsc = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--" && !to_petsc)
+      to_petsc = true;
+    else
+      (to_petsc ? petsc : ours).push_back(a);
+  }
+
+  CLI::App app{"shapeflow: from a particle shape's resolved DNS to correlations to CFD/DEM runs",
+               "shapeflow"};
+  app.set_version_flag("--version", code_version());
+  app.require_subcommand(1);
+  std::vector<cli::Command> commands{cli::register_shape_command(app)};
+
+  std::vector<std::string> reversed(ours.rbegin(), ours.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  int rank = 0;
+  try {
+    Runtime runtime(petsc);
+    rank = Runtime::rank();
+    configure_logging(rank, Runtime::size());
+    for (auto& command : commands)
+      if (command.app->parsed()) return command.run();
+  } catch (const InputError& e) {
+    // Every rank read the same input; one message is enough.
+    if (rank == 0) std::fprintf(stderr, "shapeflow: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shapeflow: error: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,15 @@
+// The main of the MPI test programs: MPI and PETSc are up for the whole run, and only rank 0
+// prints.
+#include <gtest/gtest.h>
+
+#include "core/runtime/runtime.hpp"
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  shapeflow::Runtime runtime;
+  if (shapeflow::Runtime::rank() != 0) {
+    auto& listeners = testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  return RUN_ALL_TESTS();
+}
