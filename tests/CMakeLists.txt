@@ -35,6 +35,7 @@ function(shapeflow_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(dem)
 if(NOT SHAPEFLOW_UNIT_TESTS_ONLY)
   add_subdirectory(cli)
 endif()

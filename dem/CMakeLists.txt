@@ -1,0 +1,16 @@
+# dem: particles, rigid-body integrators, contacts, walls, the DEM time loop. Depends on core only.
+add_library(shapeflow_dem
+  rotation/rotation_integrator.cpp
+  rotation/zhao_van_wachem_2013.cpp
+  rotation/seelen_2016.cpp
+  contact/pair_properties.cpp
+  contact/normal_model.cpp
+  contact/normal_walton_braun.cpp
+  contact/normal_hertz_damped.cpp
+  contact/tangential_mindlin.cpp
+  particle_type.cpp
+  wall.cpp
+  neighbour_list.cpp
+  system.cpp
+)
+target_link_libraries(shapeflow_dem PUBLIC shapeflow_core)

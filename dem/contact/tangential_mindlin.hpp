@@ -1,0 +1,24 @@
+#pragma once
+// Mindlin-Deresiewicz tangential spring with Coulomb's cap (paper section 3.3, corrected):
+// K_t = 8 G* sqrt(R* delta_n). Because K_t changes with the overlap, the spring is integrated
+// incrementally: the stored force is rotated into the current contact plane keeping its length,
+// K_t times this step's tangential displacement is subtracted, and the result is capped at
+// mu |F_n|. (Storing the displacement and multiplying by the current K_t would create force
+// without tangential motion.)
+#include "core/math.hpp"
+#include "dem/contact/normal_model.hpp"
+
+namespace shapeflow::dem {
+
+inline double mindlin_stiffness(double effective_shear, double effective_radius, double overlap) {
+  return 8.0 * effective_shear * std::sqrt(effective_radius * overlap);
+}
+
+// Updates history.tangential_force and returns it: the tangential force on body i, for the unit
+// normal n (from j to i), the tangential relative velocity v_t of i against j at the contact, the
+// normal force magnitude and the time step.
+Vec3 mindlin_tangential_force(double stiffness, double friction, const Vec3& normal,
+                              const Vec3& tangential_velocity, double normal_force, double dt,
+                              ContactHistory& history);
+
+}  // namespace shapeflow::dem

@@ -1,0 +1,55 @@
+#pragma once
+// Broad phase: a Verlet list of sub-sphere pairs built on linked cells (O(N)) and rebuilt when a
+// sub-sphere has moved more than half the skin since the last build. Each pair carries its
+// contact history, which survives a rebuild and is dropped when the contact ends.
+#include <cstdint>
+#include <vector>
+
+#include "core/math.hpp"
+#include "dem/contact/normal_model.hpp"
+#include "dem/domain.hpp"
+
+namespace shapeflow::dem {
+
+// The sub-spheres of all particles, in world coordinates, refreshed every step.
+struct SubSpheres {
+  std::vector<Vec3> centre;
+  std::vector<Vec3> arm;  // centre minus the owner's centre of mass (world frame)
+  std::vector<double> radius;
+  std::vector<int> owner;
+  std::vector<std::int64_t> key;  // stable identity: particle id * 1024 + index in its type
+  std::size_t size() const { return centre.size(); }
+  void clear() {
+    centre.clear();
+    arm.clear();
+    radius.clear();
+    owner.clear();
+    key.clear();
+  }
+};
+
+struct NeighbourPair {
+  int a, b;  // sub-sphere indices
+  ContactHistory history;
+};
+
+class NeighbourList {
+ public:
+  NeighbourList(const Domain& domain, double skin) : domain_(domain), skin_(skin) {}
+  bool needs_rebuild(const SubSpheres& s) const;
+  void rebuild(const SubSpheres& s);
+  std::vector<NeighbourPair>& pairs() { return pairs_; }
+  const std::vector<NeighbourPair>& pairs() const { return pairs_; }
+  long rebuilds() const { return rebuilds_; }
+  double skin() const { return skin_; }
+
+ private:
+  Domain domain_;
+  double skin_;
+  std::vector<Vec3> reference_;
+  std::vector<std::int64_t> key_a_;  // the keys at the last build, to carry histories over
+  std::vector<NeighbourPair> pairs_;
+  long rebuilds_ = 0;
+};
+
+}  // namespace shapeflow::dem

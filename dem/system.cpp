@@ -1,0 +1,254 @@
+#include "dem/system.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "dem/contact/tangential_mindlin.hpp"
+
+namespace shapeflow::dem {
+
+namespace {
+double default_skin(const std::vector<ParticleType>& types) {
+  double smallest = 1e300;
+  for (const auto& t : types) smallest = std::min(smallest, t.smallest_radius);
+  return 0.25 * smallest;
+}
+}  // namespace
+
+DemSystem::DemSystem(std::vector<ParticleType> types, std::vector<Material> materials,
+                     std::vector<Wall> walls, const Domain& domain, NormalModelPtr normal,
+                     RotationIntegratorPtr rotation, const DemSettings& settings)
+    : types_(std::move(types)),
+      materials_(std::move(materials)),
+      walls_(std::move(walls)),
+      domain_(domain),
+      normal_(std::move(normal)),
+      rotation_(std::move(rotation)),
+      settings_(settings),
+      neighbours_(domain, settings.skin > 0 ? settings.skin : default_skin(types_)) {
+  // Derived pair coefficients, once (LAMMPS' mix_coeffs).
+  for (const auto& a : materials_)
+    for (const auto& b : materials_) {
+      PairProperties p = mix(a, b);
+      normal_->prepare(p);
+      pairs_.push_back(p);
+    }
+}
+
+Vec3 DemSystem::omega_world(std::size_t p) const {
+  return particles.orientation[p] * particles.omega_body[p];
+}
+
+void DemSystem::initialise() {
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    const auto& t = types_[particles.type[p]];
+    if (t.is_sphere) continue;
+    RotationState s{particles.orientation[p], particles.omega_body[p]};
+    particles.omega_body[p] =
+        rotation_->initial_omega(s, t.inertia, particles.external_torque[p], settings_.time_step);
+  }
+}
+
+void DemSystem::update_sub_spheres() {
+  subs_.clear();
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    const auto& t = types_[particles.type[p]];
+    for (std::size_t k = 0; k < t.spheres.size(); ++k) {
+      const Vec3 arm =
+          t.is_sphere ? Vec3::Zero() : Vec3(particles.orientation[p] * t.spheres[k].centre);
+      subs_.centre.push_back(particles.position[p] + arm);
+      subs_.arm.push_back(arm);
+      subs_.radius.push_back(t.spheres[k].radius);
+      subs_.owner.push_back(int(p));
+      subs_.key.push_back(particles.id[p] * 1024 + std::int64_t(k));
+    }
+  }
+  if (wall_history_.size() != subs_.size() * walls_.size())
+    wall_history_.assign(subs_.size() * walls_.size(), ContactHistory{});
+}
+
+void DemSystem::apply(int p, const Vec3& force, const Vec3& arm) {
+  particles.force[p] += force;
+  particles.torque[p] += arm.cross(force);  // paper eq 9
+}
+
+// Sub-spheres a (of particle i) and b (of particle j).
+void DemSystem::contact(int a, int b, ContactHistory& history) {
+  const Vec3 d = domain_.minimum_image(subs_.centre[a] - subs_.centre[b]);
+  const double distance = d.norm();
+  const double ra = subs_.radius[a], rb = subs_.radius[b];
+  const double overlap = ra + rb - distance;
+  if (overlap <= 0) {
+    history = ContactHistory{};  // the contact has ended: its history goes
+    return;
+  }
+  const int i = subs_.owner[a], j = subs_.owner[b];
+  if (overlap > settings_.max_overlap_fraction * std::min(ra, rb))
+    throw Error(fmt::format(
+        "step {} (t = {:.6g} s): particles {} and {} overlap by {:.3g} of the smaller sphere's "
+        "radius at ({:.4g}, {:.4g}, {:.4g}); the time step is too large or the particles were "
+        "placed overlapping",
+        steps_, time_, particles.id[i], particles.id[j], overlap / std::min(ra, rb),
+        subs_.centre[a].x(), subs_.centre[a].y(), subs_.centre[a].z()));
+  const Vec3 n = d / distance;  // from j to i
+  const Vec3 arm_i = subs_.arm[a] - (ra - 0.5 * overlap) * n;
+  const Vec3 arm_j = subs_.arm[b] + (rb - 0.5 * overlap) * n;
+  const Vec3 v_rel = particles.velocity[i] + omega_world_[i].cross(arm_i) - particles.velocity[j] -
+                     omega_world_[j].cross(arm_j);
+  const double rate = -v_rel.dot(n);
+  const auto& ti = types_[particles.type[i]];
+  const auto& tj = types_[particles.type[j]];
+  const PairProperties& pp = pair(ti.material, tj.material);
+  const double radius = effective(ra, rb), mass = effective(ti.mass, tj.mass);
+  const NormalCoefficients c = normal_->coefficients(pp, radius, mass);
+  const double fn = normal_->force(c, overlap, rate, history);
+  history.max_overlap = std::max(history.max_overlap, overlap);
+  const Vec3 ft =
+      mindlin_tangential_force(mindlin_stiffness(pp.effective_shear, radius, overlap), pp.friction,
+                               n, v_rel + rate * n, fn, settings_.time_step, history);
+  const Vec3 f = fn * n + ft;
+  apply(i, f, arm_i);
+  apply(j, -f, arm_j);
+  elastic_ += 0.4 * fn * overlap;
+  ++contacts_;
+}
+
+void DemSystem::wall_contact(int a, const Wall& wall, ContactHistory& history) {
+  const double distance = wall.distance(subs_.centre[a]);
+  const double r = subs_.radius[a];
+  const double overlap = r - distance;
+  if (overlap <= 0) {
+    history = ContactHistory{};
+    return;
+  }
+  const int i = subs_.owner[a];
+  if (overlap > settings_.max_overlap_fraction * r)
+    throw Error(
+        fmt::format("step {} (t = {:.6g} s): particle {} overlaps wall {} by {:.3g} of its "
+                    "radius at ({:.4g}, {:.4g}, {:.4g}); it is passing through the wall",
+                    steps_, time_, particles.id[i], wall.name, overlap / r, subs_.centre[a].x(),
+                    subs_.centre[a].y(), subs_.centre[a].z()));
+  const Vec3& n = wall.normal;
+  const Vec3 arm = subs_.arm[a] - (r - 0.5 * overlap) * n;
+  const Vec3 v_rel = particles.velocity[i] + omega_world_[i].cross(arm) - wall.velocity;
+  const double rate = -v_rel.dot(n);
+  const auto& t = types_[particles.type[i]];
+  const PairProperties& pp = pair(t.material, wall.material);
+  const NormalCoefficients c = normal_->coefficients(pp, r, t.mass);
+  const double fn = normal_->force(c, overlap, rate, history);
+  history.max_overlap = std::max(history.max_overlap, overlap);
+  const Vec3 ft =
+      mindlin_tangential_force(mindlin_stiffness(pp.effective_shear, r, overlap), pp.friction, n,
+                               v_rel + rate * n, fn, settings_.time_step, history);
+  apply(i, fn * n + ft, arm);
+  elastic_ += 0.4 * fn * overlap;
+  ++contacts_;
+}
+
+void DemSystem::compute_forces() {
+  update_sub_spheres();
+  if (neighbours_.needs_rebuild(subs_)) neighbours_.rebuild(subs_);
+  omega_world_.resize(particles.size());
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    const auto& t = types_[particles.type[p]];
+    particles.force[p] = t.mass * settings_.gravity + particles.external_force[p];
+    particles.torque[p] = particles.external_torque[p];
+    omega_world_[p] = omega_world(p);
+  }
+  elastic_ = 0;
+  contacts_ = 0;
+  for (auto& pair : neighbours_.pairs()) contact(pair.a, pair.b, pair.history);
+  for (std::size_t a = 0; a < subs_.size(); ++a)
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      wall_contact(int(a), walls_[w], wall_history_[a * walls_.size() + w]);
+}
+
+void DemSystem::integrate() {
+  const double dt = settings_.time_step;
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    const auto& t = types_[particles.type[p]];
+    // Newton's law (paper eqs 1, 2, 8), symplectic Euler.
+    particles.velocity[p] += dt / t.mass * particles.force[p];
+    particles.position[p] = domain_.wrap(particles.position[p] + dt * particles.velocity[p]);
+    if (t.is_sphere) {
+      // Isotropic inertia: the body frame stays the world frame and Euler's equations are linear.
+      particles.omega_body[p] += dt * particles.torque[p].cwiseQuotient(t.inertia);
+    } else {
+      RotationState s{particles.orientation[p], particles.omega_body[p]};
+      rotation_->advance(s, t.inertia, particles.torque[p], dt);
+      particles.orientation[p] = s.orientation;
+      particles.omega_body[p] = s.omega_body;
+    }
+    const Vec3& x = particles.position[p];
+    if (!x.allFinite() || !particles.velocity[p].allFinite())
+      throw Error(
+          fmt::format("step {} (t = {:.6g} s): particle {} has a non-finite position or "
+                      "velocity",
+                      steps_, time_, particles.id[p]));
+    for (int k = 0; k < 3; ++k)
+      if (!domain_.periodic[k] && (x(k) < domain_.lower(k) - t.bounding_radius ||
+                                   x(k) > domain_.upper(k) + t.bounding_radius))
+        throw Error(
+            fmt::format("step {} (t = {:.6g} s): particle {} left the domain at ({:.4g}, "
+                        "{:.4g}, {:.4g}) through a wall",
+                        steps_, time_, particles.id[p], x.x(), x.y(), x.z()));
+  }
+  for (auto& w : walls_) w.point += dt * w.velocity;
+}
+
+void DemSystem::step() {
+  compute_forces();
+  integrate();
+  ++steps_;
+  time_ += settings_.time_step;
+}
+
+Energies DemSystem::energies() const {
+  Energies e;
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    const auto& t = types_[particles.type[p]];
+    const Vec3& v = particles.velocity[p];
+    const Vec3& w = particles.omega_body[p];
+    e.translational += 0.5 * t.mass * v.squaredNorm();
+    e.rotational += 0.5 * w.dot(t.inertia.cwiseProduct(w));
+    e.potential -= t.mass * settings_.gravity.dot(particles.position[p]);
+    e.momentum += t.mass * v;
+    e.angular_momentum += particles.position[p].cross(t.mass * v) +
+                          particles.orientation[p] * t.inertia.cwiseProduct(w);
+  }
+  e.elastic = elastic_;
+  return e;
+}
+
+double DemSystem::steps_per_contact(double speed) const {
+  double shortest = 1e300;
+  auto check = [&](const ParticleType& t, double radius, double mass, int material_b) {
+    const PairProperties& pp = pair(t.material, material_b);
+    const NormalCoefficients c = normal_->coefficients(pp, radius, mass);
+    shortest = std::min(shortest, normal_->contact_duration(c, mass, pp.restitution, speed));
+  };
+  for (const auto& a : types_) {
+    for (const auto& b : types_)
+      check(a, effective(a.smallest_radius, b.smallest_radius), effective(a.mass, b.mass),
+            b.material);
+    for (const auto& w : walls_) check(a, a.smallest_radius, a.mass, w.material);
+  }
+  return shortest / settings_.time_step;
+}
+
+// Rayleigh time T_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766) of the smallest sub-sphere.
+double DemSystem::steps_per_rayleigh_time(const std::vector<double>& densities) const {
+  double shortest = 1e300;
+  for (std::size_t k = 0; k < types_.size(); ++k) {
+    const Material& m = materials_[types_[k].material];
+    shortest = std::min(shortest, pi * types_[k].smallest_radius *
+                                      std::sqrt(densities[k] / m.shear_modulus()) /
+                                      (0.1631 * m.poisson_ratio + 0.8766));
+  }
+  return shortest / settings_.time_step;
+}
+
+}  // namespace shapeflow::dem

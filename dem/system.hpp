@@ -1,0 +1,94 @@
+#pragma once
+// The DEM: particle types, particles, walls and the contact laws, advanced in time by
+//   compute_forces()  gravity, external forces, sub-sphere contacts and wall contacts at step n;
+//   integrate()       translation by symplectic Euler, rotation by the chosen quaternion scheme.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dem/contact/normal_model.hpp"
+#include "dem/contact/pair_properties.hpp"
+#include "dem/domain.hpp"
+#include "dem/neighbour_list.hpp"
+#include "dem/particle_type.hpp"
+#include "dem/particles.hpp"
+#include "dem/rotation/rotation_integrator.hpp"
+#include "dem/wall.hpp"
+
+namespace shapeflow::dem {
+
+struct DemSettings {
+  double time_step = 1e-5;
+  Vec3 gravity = Vec3::Zero();
+  double skin = 0;                    // 0: a quarter of the smallest sub-sphere radius
+  double max_overlap_fraction = 0.5;  // of the smaller radius: beyond it the run stops
+};
+
+struct Energies {
+  double translational = 0, rotational = 0, elastic = 0, potential = 0;
+  Vec3 momentum = Vec3::Zero();
+  Vec3 angular_momentum = Vec3::Zero();  // about the origin
+  double total() const { return translational + rotational + elastic + potential; }
+};
+
+class DemSystem {
+ public:
+  DemSystem(std::vector<ParticleType> types, std::vector<Material> materials,
+            std::vector<Wall> walls, const Domain& domain, NormalModelPtr normal,
+            RotationIntegratorPtr rotation, const DemSettings& settings);
+
+  Particles particles;
+
+  // Call once after adding particles: converts the initial angular velocities to what the
+  // rotation scheme stores.
+  void initialise();
+  void step();
+
+  Energies energies() const;
+  double time() const { return time_; }
+  long step_count() const { return steps_; }
+  long contacts() const { return contacts_; }
+  const std::vector<ParticleType>& types() const { return types_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  std::vector<Wall>& walls() { return walls_; }
+  const NeighbourList& neighbours() const { return neighbours_; }
+  const PairProperties& pair(int material_a, int material_b) const {
+    return pairs_[material_a * materials_.size() + material_b];
+  }
+  const NormalModel& normal_model() const { return *normal_; }
+  const RotationIntegrator& rotation() const { return *rotation_; }
+  const DemSettings& settings() const { return settings_; }
+  Vec3 omega_world(std::size_t p) const;
+
+  // Steps that resolve the shortest contact of any type pair (and type-wall pair) at impact speed
+  // `speed`, and the Rayleigh time of the smallest sub-sphere: the time-step check's figures.
+  double steps_per_contact(double speed) const;
+  double steps_per_rayleigh_time(const std::vector<double>& densities) const;
+
+ private:
+  void update_sub_spheres();
+  void compute_forces();
+  void integrate();
+  void contact(int a, int b, ContactHistory& history);
+  void wall_contact(int a, const Wall& wall, ContactHistory& history);
+  void apply(int p, const Vec3& force, const Vec3& arm);
+
+  std::vector<ParticleType> types_;
+  std::vector<Material> materials_;
+  std::vector<PairProperties> pairs_;
+  std::vector<Wall> walls_;
+  Domain domain_;
+  NormalModelPtr normal_;
+  RotationIntegratorPtr rotation_;
+  DemSettings settings_;
+  SubSpheres subs_;
+  NeighbourList neighbours_;
+  std::vector<ContactHistory> wall_history_;  // [sub-sphere * walls + wall]
+  std::vector<Vec3> omega_world_;
+  double elastic_ = 0;
+  double time_ = 0;
+  long steps_ = 0;
+  long contacts_ = 0;
+};
+
+}  // namespace shapeflow::dem

@@ -1,0 +1,4 @@
+shapeflow_test(test_dem_unit LABELS unit LIBRARIES shapeflow_dem SOURCES
+  rotation/test_rotation_integrators.cpp
+  contact/test_normal_walton_braun.cpp
+  contact/test_tangential_mindlin.cpp)
