@@ -29,5 +29,6 @@ void add_common_options(CLI::App& command, CommonOptions& options);
 std::filesystem::path prepare_output_dir(const CommonOptions& options);
 
 Command register_shape_command(CLI::App& app);
+Command register_dem_command(CLI::App& app);
 
 }  // namespace shapeflow::cli

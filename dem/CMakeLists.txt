@@ -12,5 +12,7 @@ add_library(shapeflow_dem
   wall.cpp
   neighbour_list.cpp
   system.cpp
+  dem_case.cpp
+  dem_output.cpp
 )
 target_link_libraries(shapeflow_dem PUBLIC shapeflow_core)

@@ -13,6 +13,20 @@ bool NeighbourList::needs_rebuild(const SubSpheres& s) const {
   return false;
 }
 
+std::vector<NeighbourList::KeyedHistory> NeighbourList::active_histories() const {
+  std::vector<KeyedHistory> active;
+  for (const auto& p : pairs_)
+    if (p.history.max_overlap > 0 && p.a < int(key_a_.size()) && p.b < int(key_a_.size()))
+      active.push_back({key_a_[p.a], key_a_[p.b], p.history});
+  return active;
+}
+
+void NeighbourList::restore(const std::vector<KeyedHistory>& histories) {
+  restored_ = histories;
+  pairs_.clear();
+  request_rebuild();
+}
+
 namespace {
 struct PairKeyHash {
   std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& k) const {
@@ -25,9 +39,9 @@ void NeighbourList::rebuild(const SubSpheres& s) {
   ++rebuilds_;
   // The histories of the current contacts, by the pair's stable keys.
   std::unordered_map<std::pair<std::int64_t, std::int64_t>, ContactHistory, PairKeyHash> kept;
-  for (const auto& p : pairs_)
-    if (p.history.max_overlap > 0 && p.a < int(key_a_.size()) && p.b < int(key_a_.size()))
-      kept[{key_a_[p.a], key_a_[p.b]}] = p.history;
+  for (const auto& p : active_histories()) kept[{p.a, p.b}] = p.history;
+  for (const auto& p : restored_) kept[{p.a, p.b}] = p.history;
+  restored_.clear();
   reference_ = s.centre;
   key_a_ = s.key;
   pairs_.clear();

@@ -41,6 +41,16 @@ class NeighbourList {
   std::vector<NeighbourPair>& pairs() { return pairs_; }
   const std::vector<NeighbourPair>& pairs() const { return pairs_; }
   long rebuilds() const { return rebuilds_; }
+
+  // For checkpoints: the histories of the current contacts by the keys of their sub-spheres, and
+  // a list to rebuild at the next step from histories given back by a restart.
+  struct KeyedHistory {
+    std::int64_t a, b;
+    ContactHistory history;
+  };
+  std::vector<KeyedHistory> active_histories() const;
+  void restore(const std::vector<KeyedHistory>& histories);
+  void request_rebuild() { reference_.clear(); }
   double skin() const { return skin_; }
 
  private:
@@ -49,6 +59,7 @@ class NeighbourList {
   std::vector<Vec3> reference_;
   std::vector<std::int64_t> key_a_;  // the keys at the last build, to carry histories over
   std::vector<NeighbourPair> pairs_;
+  std::vector<KeyedHistory> restored_;
   long rebuilds_ = 0;
 };
 

@@ -38,7 +38,10 @@ DemSystem::DemSystem(std::vector<ParticleType> types, std::vector<Material> mate
     }
 }
 
+// A sphere's orientation is not integrated (it is never needed): its angular velocity is kept
+// in the world frame.
 Vec3 DemSystem::omega_world(std::size_t p) const {
+  if (types_[particles.type[p]].is_sphere) return particles.omega_body[p];
   return particles.orientation[p] * particles.omega_body[p];
 }
 
@@ -206,6 +209,22 @@ void DemSystem::step() {
   time_ += settings_.time_step;
 }
 
+DemSystem::State DemSystem::checkpoint() {
+  State s{time_, steps_, {}, wall_history_, neighbours_.active_histories()};
+  for (const auto& w : walls_) s.wall_points.push_back(w.point);
+  neighbours_.request_rebuild();
+  return s;
+}
+
+void DemSystem::restore(const State& s) {
+  time_ = s.time;
+  steps_ = s.steps;
+  for (std::size_t w = 0; w < walls_.size() && w < s.wall_points.size(); ++w)
+    walls_[w].point = s.wall_points[w];
+  wall_history_ = s.wall_history;
+  neighbours_.restore(s.pair_history);
+}
+
 Energies DemSystem::energies() const {
   Energies e;
   for (std::size_t p = 0; p < particles.size(); ++p) {
@@ -216,8 +235,9 @@ Energies DemSystem::energies() const {
     e.rotational += 0.5 * w.dot(t.inertia.cwiseProduct(w));
     e.potential -= t.mass * settings_.gravity.dot(particles.position[p]);
     e.momentum += t.mass * v;
+    const Vec3 spin = t.inertia.cwiseProduct(w);
     e.angular_momentum += particles.position[p].cross(t.mass * v) +
-                          particles.orientation[p] * t.inertia.cwiseProduct(w);
+                          (t.is_sphere ? spin : Vec3(particles.orientation[p] * spin));
   }
   e.elastic = elastic_;
   return e;

@@ -45,6 +45,18 @@ class DemSystem {
   void step();
 
   Energies energies() const;
+
+  // Everything beyond the particles that a restart needs to continue bit-for-bit. Taking it also
+  // makes the next step rebuild the neighbour list, as the restarted run will.
+  struct State {
+    double time = 0;
+    long steps = 0;
+    std::vector<Vec3> wall_points;
+    std::vector<ContactHistory> wall_history;
+    std::vector<NeighbourList::KeyedHistory> pair_history;
+  };
+  State checkpoint();
+  void restore(const State& state);
   double time() const { return time_; }
   long step_count() const { return steps_; }
   long contacts() const { return contacts_; }

@@ -121,6 +121,14 @@ const toml::node* CaseFile::node(const std::string& key) const {
   return table_.at_path(key).node();
 }
 
+std::vector<std::string> CaseFile::instances(const std::string& section) const {
+  std::vector<std::string> names;
+  if (const auto* table = table_.at_path(section).as_table())
+    for (const auto& [name, value] : *table)
+      if (value.is_table()) names.emplace_back(name.str());
+  return names;
+}
+
 std::optional<std::string> CaseFile::peek_string(const std::string& key) const {
   const auto* n = node(key);
   if (!n || !n->is_string()) return std::nullopt;

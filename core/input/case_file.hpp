@@ -23,6 +23,9 @@ class CaseFile {
                        const std::vector<std::string>& overrides = {});
   // A string value read before the schema is complete (a discriminator such as shape.kind).
   std::optional<std::string> peek_string(const std::string& key) const;
+  // The names of the sub-tables of `section` ([types.beads], [types.rods] give beads, rods), for
+  // sections whose entries the user names.
+  std::vector<std::string> instances(const std::string& section) const;
   // "case.toml:4" for a key in the file, "--set shape.d_eq" for an override.
   std::string where(const std::string& key) const;
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;

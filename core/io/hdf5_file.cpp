@@ -56,9 +56,19 @@ void Hdf5Writer::write_dataset(const std::string& name, const std::vector<hsize_
                                const double* data) {
   const int rank = static_cast<int>(global.size());
   const hid_t file_space = H5Screate_simple(rank, global.data(), nullptr);
+  const hid_t links = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(links, 1);  // "/particles/id" creates "/particles"
   const hid_t dataset = check_id(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_DOUBLE, file_space,
-                                            H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                                            links, H5P_DEFAULT, H5P_DEFAULT),
                                  "creating dataset " + name);
+  H5Pclose(links);
+  hsize_t global_size = 1;
+  for (auto g : global) global_size *= g;
+  if (global_size == 0) {  // an empty dataset: nothing to write, on any rank
+    H5Dclose(dataset);
+    H5Sclose(file_space);
+    return;
+  }
   const hid_t memory_space = H5Screate_simple(rank, count.data(), nullptr);
   hsize_t local_size = 1;
   for (auto c : count) local_size *= c;
@@ -72,7 +82,9 @@ void Hdf5Writer::write_dataset(const std::string& name, const std::vector<hsize_
   }
   const hid_t transfer = H5Pcreate(H5P_DATASET_XFER);
   H5Pset_dxpl_mpio(transfer, H5FD_MPIO_COLLECTIVE);
-  check(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space, file_space, transfer, data),
+  const double nothing = 0;  // HDF5 wants a buffer even when this rank writes nothing
+  check(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space, file_space, transfer,
+                 local_size == 0 ? &nothing : data),
         "writing dataset " + name);
   H5Pclose(transfer);
   H5Sclose(memory_space);

@@ -1,3 +1,8 @@
 shapeflow_test(test_cli LABELS unit SOURCES test_command_shape.cpp ../core/shapes/mesh_fixtures.cpp)
 target_compile_definitions(test_cli PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
 add_dependencies(test_cli shapeflow)
+
+# Whole DEM runs: a few seconds each, in the default suite but not under the sanitizers.
+shapeflow_test(test_cli_dem LABELS regression SOURCES test_command_dem.cpp ../core/shapes/mesh_fixtures.cpp)
+target_compile_definitions(test_cli_dem PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
+add_dependencies(test_cli_dem shapeflow)

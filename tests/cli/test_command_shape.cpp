@@ -7,25 +7,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/cli/run_command.hpp"
 #include "tests/core/shapes/mesh_fixtures.hpp"
 
 namespace shapeflow {
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Result run(const std::string& arguments) {
-  const std::string command = std::string(SHAPEFLOW_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using test::run;
 
 class ShapeCommand : public testing::Test {
  protected:
@@ -37,7 +25,7 @@ class ShapeCommand : public testing::Test {
   }
   // Runs a bad case; checks the exit code, the message and that nothing was written.
   void expect_rejected(const std::string& text, const std::string& message) {
-    const Result r = run("shape " + write_case(text) + " -o " + out.string());
+    const test::Result r = run("shape " + write_case(text) + " -o " + out.string());
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one message: " << r.output;
@@ -49,7 +37,7 @@ class ShapeCommand : public testing::Test {
 const std::string good = "[shape]\nkind = \"spheroid\"\naspect_ratio = 2.5\nd_eq = 1e-3\n";
 
 TEST_F(ShapeCommand, WritesSummaryMarkersAndSpheres) {
-  const Result r = run("shape " + write_case(good) + " -o " + out.string());
+  const test::Result r = run("shape " + write_case(good) + " -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* name :
        {"summary.json", "markers.h5", "markers.xmf", "spheres.h5", "spheres.xmf"})
@@ -65,7 +53,8 @@ TEST_F(ShapeCommand, WritesSummaryMarkersAndSpheres) {
 }
 
 TEST_F(ShapeCommand, SetOverridesAndPrintConfig) {
-  const Result r = run("shape " + write_case(good) + " --set filling.spheres=3 --print-config");
+  const test::Result r =
+      run("shape " + write_case(good) + " --set filling.spheres=3 --print-config");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("spheres = 3"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("d_eq_over_h = 16.0"), std::string::npos) << r.output;
@@ -86,8 +75,8 @@ TEST_F(ShapeCommand, RejectsANegativeAspectRatio) {
 }
 
 TEST_F(ShapeCommand, RejectsAnUnknownShapeKind) {
-  const Result r = run("shape " + write_case("[shape]\nkind = \"ellipsoid\"\nd_eq = 1e-3\n") +
-                       " -o " + out.string());
+  const test::Result r = run("shape " + write_case("[shape]\nkind = \"ellipsoid\"\nd_eq = 1e-3\n") +
+                             " -o " + out.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find(file() + ":2: shape.kind: unknown shape \"ellipsoid\""),
             std::string::npos)
@@ -116,10 +105,10 @@ TEST_F(ShapeCommand, RejectsANonNumericValue) {
 
 TEST_F(ShapeCommand, RunsAStlMesh) {
   test::write_mesh(dir / "body.stl", test::spheroid_mesh(1.0, 2.0, 4));
-  const Result r = run("shape " +
-                       write_case("[shape]\nkind = \"mesh\"\nfile = \"body.stl\"\n"
-                                  "scale = 1e-3\n[filling]\nspheres = 4\n") +
-                       " -o " + out.string());
+  const test::Result r = run("shape " +
+                             write_case("[shape]\nkind = \"mesh\"\nfile = \"body.stl\"\n"
+                                        "scale = 1e-3\n[filling]\nspheres = 4\n") +
+                             " -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(out / "summary.json"));
 }

@@ -1,0 +1,140 @@
+// `shapeflow dem CASE.toml -o DIR [--restart CHECKPOINT]`: a DEM-only run. Writes particle
+// snapshots (HDF5 + XDMF), energies.csv, checkpoints and summary.json.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+#include "cli/command.hpp"
+#include "core/error.hpp"
+#include "core/io/summary_json.hpp"
+#include "core/runtime/progress.hpp"
+#include "core/runtime/runtime.hpp"
+#include "dem/dem_case.hpp"
+#include "dem/dem_output.hpp"
+
+namespace shapeflow::cli {
+
+namespace {
+
+struct DemOptions {
+  CommonOptions common;
+  std::string restart;
+};
+
+// Memory held per particle by the particle arrays, the sub-spheres and the neighbour list.
+double bytes_per_particle(const dem::DemSystem& s) {
+  const std::size_t n = std::max<std::size_t>(s.particles.size(), 1);
+  const double particles = 8.0 * 3 * 8 + 4 * 8 + 8 + 4;  // 8 Vec3, a quaternion, id, type
+  std::size_t subs = 0;
+  for (std::size_t p = 0; p < s.particles.size(); ++p)
+    subs += s.types()[s.particles.type[p]].spheres.size();
+  const double sub_bytes =
+      double(subs) *
+      (2 * 24 + 8 + 4 + 8 + 24 /* reference */ + s.walls().size() * sizeof(dem::ContactHistory)) /
+      n;
+  const double pairs = double(s.neighbours().pairs().capacity() * sizeof(dem::NeighbourPair)) / n;
+  return particles + sub_bytes + pairs;
+}
+
+int run_dem(const DemOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const CaseFile file = CaseFile::load(options.common.case_file, options.common.overrides);
+  Schema schema;
+  dem::declare_dem_keys(schema, file);
+  const Case c = file.validate(schema);
+  if (options.common.print_config) {
+    if (Runtime::rank() == 0) std::cout << c.resolved_toml();
+    return 0;
+  }
+  if (options.common.output_dir.empty()) throw InputError("no output folder: pass -o DIR");
+  dem::DemRun run = dem::build_dem(c, file);
+  dem::DemSystem& system = *run.system;
+  if (!options.restart.empty()) dem::read_checkpoint(options.restart, system);
+
+  const auto dir = prepare_output_dir(options.common);
+  const std::string case_text = c.resolved_toml();
+  spdlog::info(
+      "{} particles of {} types; time step {:.3g} s resolves a contact at {:.3g} m/s in "
+      "{:.0f} steps (Rayleigh time {:.0f} steps)",
+      system.particles.size(), system.types().size(), system.settings().time_step, run.impact_speed,
+      run.steps_per_contact, run.steps_per_rayleigh);
+
+  const double dt = system.settings().time_step;
+  const long total_steps = std::lround(run.end_time / dt);
+  auto every = [dt](double interval) {
+    return interval > 0 ? std::max(1L, std::lround(interval / dt)) : 0L;
+  };
+  const long output_every = every(run.output_interval), energy_every = every(run.energy_interval),
+             checkpoint_every = every(run.checkpoint_interval);
+
+  dem::SnapshotSeries series;
+  dem::EnergyLog energies(dir / "energies.csv");
+  if (Runtime::rank() == 0) energies.write(system);
+  write_snapshot(dir, system, case_text, series);
+  Progress progress("dem", total_steps - system.step_count());
+  const long first = system.step_count();
+  double max_energy = system.energies().total();
+  while (system.step_count() < total_steps) {
+    system.step();
+    const long n = system.step_count();
+    if (energy_every && n % energy_every == 0) {
+      energies.write(system);
+      max_energy = std::max(max_energy, system.energies().total());
+    }
+    if (output_every && n % output_every == 0) write_snapshot(dir, system, case_text, series);
+    if (checkpoint_every && n % checkpoint_every == 0)
+      dem::write_checkpoint(dir / "checkpoint.h5", system, case_text);
+    progress.update(n - first, system.time());
+  }
+  progress.finish();
+  if (!output_every || system.step_count() % output_every != 0)
+    write_snapshot(dir, system, case_text, series);
+  dem::write_checkpoint(dir / "checkpoint.h5", system, case_text);
+  energies.write(system);
+  energies.close();
+
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const dem::Energies e = system.energies();
+  Json summary;
+  summary["provenance"] = provenance("dem", options.common.case_file);
+  summary["particles"] = system.particles.size();
+  summary["steps"] = system.step_count() - first;
+  summary["time"] = system.time();
+  summary["time_step"] = dt;
+  summary["steps_per_contact"] = run.steps_per_contact;
+  summary["steps_per_rayleigh_time"] = run.steps_per_rayleigh;
+  summary["restarted_from"] = options.restart;
+  summary["energies"] = {{"translational", e.translational},
+                         {"rotational", e.rotational},
+                         {"elastic", e.elastic},
+                         {"potential", e.potential},
+                         {"total", e.total()},
+                         {"largest_total_logged", max_energy}};
+  summary["neighbour_rebuilds"] = system.neighbours().rebuilds();
+  summary["wall_time"] = wall;
+  summary["particle_steps_per_second"] =
+      double(system.particles.size()) * double(system.step_count() - first) / wall;
+  summary["bytes_per_particle"] = bytes_per_particle(system);
+  summary["files"] = {"particles.xmf", "energies.csv", "checkpoint.h5"};
+  if (Runtime::rank() == 0) write_summary(dir, summary);
+  spdlog::info("{} steps in {:.1f} s ({:.3g} particle-steps/s); wrote {}",
+               system.step_count() - first, wall,
+               summary["particle_steps_per_second"].get<double>(), (dir / "summary.json").string());
+  return 0;
+}
+
+}  // namespace
+
+Command register_dem_command(CLI::App& app) {
+  auto* command = app.add_subcommand("dem", "a DEM-only run: particles, contacts and walls");
+  auto options = std::make_shared<DemOptions>();
+  add_common_options(*command, options->common);
+  command->add_option("--restart", options->restart,
+                      "continue from a checkpoint.h5 of the same case");
+  return {command, [options] { return run_dem(*options); }};
+}
+
+}  // namespace shapeflow::cli

@@ -1,0 +1,353 @@
+#include "dem/dem_case.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/shapes/shape_factory.hpp"
+
+namespace shapeflow::dem {
+
+namespace {
+
+Vec3 vec3(const Case& c, const std::string& key) {
+  const auto& v = c.real_list(key);
+  if (v.size() != 3) c.fail(key, fmt::format("expected 3 numbers, got {}", v.size()));
+  return {v[0], v[1], v[2]};
+}
+
+std::vector<double> zero3() {
+  return {0.0, 0.0, 0.0};
+}
+
+// A uniformly distributed random rotation (Shoemake 1992).
+Quat random_orientation(std::mt19937_64& random) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const double u1 = u(random), u2 = 2 * pi * u(random), u3 = 2 * pi * u(random);
+  return Quat(std::sqrt(u1) * std::cos(u3), std::sqrt(1 - u1) * std::sin(u2),
+              std::sqrt(1 - u1) * std::cos(u2), std::sqrt(u1) * std::sin(u3));
+}
+
+struct Placed {
+  Vec3 x;
+  double r;
+};
+
+// Placed particles by cell of the size of the largest particle, for the overlap test of random
+// insertion (non-periodic neighbours only: insertion keeps clear of periodic images by the margin
+// of the region).
+struct PlacementGrid {
+  double cell;
+  std::map<std::array<long, 3>, std::vector<int>> cells;
+  std::array<long, 3> key(const Vec3& x) const {
+    return {long(std::floor(x.x() / cell)), long(std::floor(x.y() / cell)),
+            long(std::floor(x.z() / cell))};
+  }
+};
+
+}  // namespace
+
+void declare_dem_keys(Schema& s, const CaseFile& file) {
+  s.real("dem.time_step").with_unit("s").positive().describe("time step");
+  s.real("dem.end_time").with_unit("s").positive().describe("simulated time");
+  s.string("dem.integrator")
+      .one_of(rotation_integrator_names())
+      .by_default(std::string("seelen_2016"))
+      .describe("quaternion rotation scheme");
+  s.string("dem.normal_model")
+      .one_of(normal_model_names())
+      .by_default(std::string("walton_braun"))
+      .describe("normal contact law");
+  s.real_list("dem.gravity")
+      .with_unit("m/s^2")
+      .by_default(std::vector<double>{0, 0, -9.81})
+      .describe("gravitational acceleration");
+  s.real("dem.skin")
+      .with_unit("m")
+      .at_least(0)
+      .by_default(0.0)
+      .describe("neighbour-list skin (0: a quarter of the smallest sphere radius)");
+  s.real("dem.impact_speed")
+      .with_unit("m/s")
+      .at_least(0)
+      .by_default(0.0)
+      .describe("largest expected impact speed for the time-step check (0: estimated)");
+  s.boolean("dem.force_time_step")
+      .by_default(false)
+      .describe("run even if a contact is resolved by fewer than 10 steps");
+  s.integer("dem.seed")
+      .at_least(0)
+      .by_default(std::int64_t{1})
+      .describe("random seed for placement");
+
+  s.real_list("domain.lower").with_unit("m").describe("lower corner of the domain");
+  s.real_list("domain.upper").with_unit("m").describe("upper corner of the domain");
+  s.string("domain.periodic")
+      .by_default(std::string(""))
+      .describe("periodic directions, e.g. \"xy\" (none by default)");
+  s.boolean("domain.walls").by_default(true).describe("walls on the non-periodic sides");
+  s.string("domain.wall_material")
+      .by_default(std::string(""))
+      .describe("material of the domain walls (default: the first material)");
+
+  s.real("output.interval")
+      .with_unit("s")
+      .at_least(0)
+      .by_default(0.0)
+      .describe("time between particle snapshots (0: first and last only)");
+  s.real("output.energy_interval")
+      .with_unit("s")
+      .at_least(0)
+      .by_default(0.0)
+      .describe("time between lines of energies.csv (0: every 1% of the run)");
+  s.real("output.checkpoint_interval")
+      .with_unit("s")
+      .at_least(0)
+      .by_default(0.0)
+      .describe("time between checkpoints (0: at the end only)");
+
+  for (const auto& m : file.instances("materials")) {
+    const std::string p = "materials." + m + ".";
+    s.real(p + "youngs_modulus").with_unit("Pa").positive().describe("Young's modulus");
+    s.real(p + "poisson_ratio").at_least(-1).at_most(0.5).describe("Poisson's ratio");
+    s.real(p + "restitution").positive().at_most(1).describe("coefficient of restitution");
+    s.real(p + "friction").at_least(0).describe("Coulomb friction coefficient");
+  }
+  for (const auto& t : file.instances("types")) {
+    const std::string p = "types." + t + ".";
+    declare_shape_keys(s, file, p + "shape");
+    s.string(p + "material").describe("name of a [materials.NAME] block");
+    s.real(p + "density").with_unit("kg/m^3").positive().describe("particle density");
+    s.integer(p + "spheres")
+        .at_least(1)
+        .at_most(512)
+        .by_default(std::int64_t{8})
+        .describe("spheres in the multi-sphere filling (a sphere is always one)");
+    s.integer(p + "count").at_least(0).by_default(std::int64_t{0}).describe("particles to place");
+    s.string(p + "placement")
+        .one_of({"random", "lattice", "file"})
+        .by_default(std::string("random"))
+        .describe("random non-overlapping insertion, a cubic lattice, or positions from a file");
+    s.real_list(p + "region_lower")
+        .with_unit("m")
+        .by_default(std::vector<double>{})
+        .describe("lower corner of the placement region (default: the domain)");
+    s.real_list(p + "region_upper")
+        .with_unit("m")
+        .by_default(std::vector<double>{})
+        .describe("upper corner of the placement region (default: the domain)");
+    s.string(p + "file")
+        .by_default(std::string(""))
+        .describe("CSV of x,y,z[,vx,vy,vz] per line for placement = \"file\"");
+    s.real_list(p + "velocity").with_unit("m/s").by_default(zero3()).describe("initial velocity");
+    s.string(p + "orientation")
+        .one_of({"random", "aligned"})
+        .by_default(std::string("random"))
+        .describe("initial orientations");
+  }
+  for (const auto& w : file.instances("walls")) {
+    const std::string p = "walls." + w + ".";
+    s.real_list(p + "point").with_unit("m").describe("a point of the plane");
+    s.real_list(p + "normal").describe("normal pointing into the domain");
+    s.real_list(p + "velocity")
+        .with_unit("m/s")
+        .by_default(zero3())
+        .describe("prescribed velocity");
+    s.string(p + "material").describe("name of a [materials.NAME] block");
+  }
+}
+
+DemRun build_dem(const Case& c, const CaseFile& file) {
+  DemRun run;
+  // Materials by name.
+  const auto material_names = file.instances("materials");
+  if (material_names.empty()) c.fail("materials", "at least one [materials.NAME] block is needed");
+  std::vector<Material> materials;
+  for (const auto& m : material_names) {
+    const std::string p = "materials." + m + ".";
+    materials.push_back({c.real(p + "youngs_modulus"), c.real(p + "poisson_ratio"),
+                         c.real(p + "restitution"), c.real(p + "friction")});
+    validate(materials.back(), c.where(p + "poisson_ratio") + ": materials." + m);
+  }
+  auto material_index = [&](const std::string& key) {
+    const std::string& name = c.string(key);
+    const auto it = std::find(material_names.begin(), material_names.end(), name);
+    if (it == material_names.end()) {
+      std::string known;
+      for (const auto& n : material_names) known += (known.empty() ? "" : ", ") + n;
+      c.fail(key, "unknown material \"" + name + "\"; the materials are " + known);
+    }
+    return int(it - material_names.begin());
+  };
+
+  Domain domain{vec3(c, "domain.lower"), vec3(c, "domain.upper"), {false, false, false}};
+  if ((domain.upper - domain.lower).minCoeff() <= 0)
+    c.fail("domain.upper", "must exceed domain.lower in every direction");
+  for (char ch : c.string("domain.periodic")) {
+    if (ch < 'x' || ch > 'z') c.fail("domain.periodic", "expected letters among x, y, z");
+    domain.periodic[ch - 'x'] = true;
+  }
+
+  // Types: shapes, fillings and true mass properties.
+  std::vector<ParticleType> types;
+  run.type_names = file.instances("types");
+  if (run.type_names.empty()) c.fail("types", "at least one [types.NAME] block is needed");
+  for (const auto& t : run.type_names) {
+    const std::string p = "types." + t + ".";
+    const ShapePtr shape = make_shape(c, p + "shape");
+    run.densities.push_back(c.real(p + "density"));
+    types.push_back(make_particle_type(t, *shape, int(c.integer(p + "spheres")),
+                                       run.densities.back(), material_index(p + "material")));
+  }
+
+  std::vector<Wall> walls;
+  if (c.boolean("domain.walls")) {
+    const int material =
+        c.string("domain.wall_material").empty() ? 0 : material_index("domain.wall_material");
+    walls = box_walls(domain.lower, domain.upper, domain.periodic, material);
+  }
+  for (const auto& w : file.instances("walls")) {
+    const std::string p = "walls." + w + ".";
+    const Vec3 normal = vec3(c, p + "normal");
+    if (normal.norm() == 0) c.fail(p + "normal", "must not be zero");
+    walls.push_back({w, vec3(c, p + "point"), normal.normalized(), vec3(c, p + "velocity"),
+                     material_index(p + "material")});
+  }
+
+  DemSettings settings;
+  settings.time_step = c.real("dem.time_step");
+  settings.gravity = vec3(c, "dem.gravity");
+  settings.skin = c.real("dem.skin");
+  run.system = std::make_unique<DemSystem>(
+      types, materials, walls, domain, make_normal_model(c.string("dem.normal_model")),
+      make_rotation_integrator(c.string("dem.integrator")), settings);
+  DemSystem& system = *run.system;
+
+  // Placement.
+  std::mt19937_64 random(std::uint64_t(c.integer("dem.seed")));
+  std::vector<Placed> placed;
+  double largest = 0;
+  for (const auto& t : types) largest = std::max(largest, t.bounding_radius);
+  PlacementGrid grid{2 * largest, {}};
+  std::int64_t next_id = 0;
+  double fastest = 0;
+  for (std::size_t k = 0; k < types.size(); ++k) {
+    const std::string p = "types." + run.type_names[k] + ".";
+    const long count = long(c.integer(p + "count"));
+    const auto& t = types[k];
+    Vec3 lo = domain.lower, hi = domain.upper;
+    if (!c.real_list(p + "region_lower").empty()) lo = vec3(c, p + "region_lower");
+    if (!c.real_list(p + "region_upper").empty()) hi = vec3(c, p + "region_upper");
+    const Vec3 velocity = vec3(c, p + "velocity");
+    fastest = std::max(fastest, velocity.norm());
+    const bool aligned = c.string(p + "orientation") == "aligned" || t.is_sphere;
+    const double r = t.bounding_radius;
+    auto free_at = [&](const Vec3& x) {
+      const auto key = grid.key(x);
+      for (long dz = -1; dz <= 1; ++dz)
+        for (long dy = -1; dy <= 1; ++dy)
+          for (long dx = -1; dx <= 1; ++dx) {
+            const auto it = grid.cells.find({key[0] + dx, key[1] + dy, key[2] + dz});
+            if (it == grid.cells.end()) continue;
+            for (int q : it->second)
+              if ((x - placed[q].x).norm() < r + placed[q].r) return false;
+          }
+      return true;
+    };
+    auto add = [&](const Vec3& x, const Vec3& v) {
+      system.particles.add(next_id++, int(k), x, v,
+                           aligned ? Quat::Identity() : random_orientation(random));
+      grid.cells[grid.key(x)].push_back(int(placed.size()));
+      placed.push_back({x, r});
+    };
+    const std::string placement = c.string(p + "placement");
+    if (placement == "file") {
+      const auto path = c.resolve_path(p + "file");
+      std::ifstream in(path);
+      if (!in) c.fail(p + "file", "cannot open " + path.string());
+      std::string line;
+      long number = 0;
+      while (std::getline(in, line)) {
+        ++number;
+        if (line.empty() || line[0] == '#' || std::isalpha(static_cast<unsigned char>(line[0])))
+          continue;
+        std::replace(line.begin(), line.end(), ',', ' ');
+        std::istringstream fields(line);
+        double x, y, z, vx = velocity.x(), vy = velocity.y(), vz = velocity.z();
+        if (!(fields >> x >> y >> z))
+          throw InputError(fmt::format("{}:{}: expected x, y, z", path.string(), number));
+        fields >> vx >> vy >> vz;
+        add({x, y, z}, {vx, vy, vz});
+      }
+      continue;
+    }
+    if (placement == "lattice") {
+      const double spacing = 2 * r * 1.001;
+      const Eigen::Vector3i n = ((hi - lo).array() / spacing).floor().cast<int>();
+      long made = 0;
+      for (int iz = 0; iz < n.z() && made < count; ++iz)
+        for (int iy = 0; iy < n.y() && made < count; ++iy)
+          for (int ix = 0; ix < n.x() && made < count; ++ix, ++made)
+            add(lo + spacing * Vec3(ix + 0.5, iy + 0.5, iz + 0.5), velocity);
+      if (made < count)
+        c.fail(p + "count",
+               fmt::format("only {} of {} particles fit on a lattice in the region", made, count));
+      continue;
+    }
+    // Random sequential insertion of the bounding spheres; a uniform grid keeps it O(N).
+    std::uniform_real_distribution<double> u(0, 1);
+    long made = 0, attempts = 0;
+    const Vec3 room = (hi - lo).array() - 2 * r;
+    if (room.minCoeff() <= 0 && count > 0)
+      c.fail(p + "region_upper", "the region is smaller than one particle");
+    while (made < count) {
+      if (++attempts > 200 * (count + 100))
+        c.fail(p + "count",
+               fmt::format("placed only {} of {} particles in the region without "
+                           "overlap; enlarge the region or use placement = \"lattice\"",
+                           made, count));
+      const Vec3 x = lo + Vec3::Constant(r) +
+                     Vec3(u(random) * room.x(), u(random) * room.y(), u(random) * room.z());
+      if (!free_at(x)) continue;
+      add(x, velocity);
+      ++made;
+    }
+  }
+  system.initialise();
+
+  // Time-step check against the stiffest pair (issue 3: at least 10 steps per contact).
+  run.impact_speed = c.real("dem.impact_speed");
+  if (run.impact_speed == 0) {
+    const double g = settings.gravity.norm();
+    const double drop =
+        g > 0 ? std::abs((domain.upper - domain.lower).dot(settings.gravity / g)) : 0;
+    run.impact_speed = std::max({fastest, std::sqrt(2 * g * drop), 0.1});
+  }
+  run.steps_per_contact = system.steps_per_contact(run.impact_speed);
+  run.steps_per_rayleigh = system.steps_per_rayleigh_time(run.densities);
+  const double resolved = std::min(run.steps_per_contact, run.steps_per_rayleigh);
+  if (resolved < 10 && !c.boolean("dem.force_time_step"))
+    c.fail(
+        "dem.time_step",
+        fmt::format("a contact lasts only {:.3g} steps (Hertz contact at {:.3g} m/s: {:.3g} steps, "
+                    "Rayleigh time: {:.3g} steps); use a time step of at most {:.3g} s, or set "
+                    "dem.force_time_step = true",
+                    resolved, run.impact_speed, run.steps_per_contact, run.steps_per_rayleigh,
+                    settings.time_step * resolved / 10));
+
+  run.end_time = c.real("dem.end_time");
+  run.output_interval = c.real("output.interval");
+  run.energy_interval =
+      c.real("output.energy_interval") > 0 ? c.real("output.energy_interval") : run.end_time / 100;
+  run.checkpoint_interval = c.real("output.checkpoint_interval");
+  return run;
+}
+
+}  // namespace shapeflow::dem

@@ -1,0 +1,38 @@
+#pragma once
+// DEM output: particle snapshots (HDF5 + XDMF, with a time series file for ParaView), the
+// energies time series (CSV) and checkpoints (HDF5) to restart from.
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "dem/system.hpp"
+
+namespace shapeflow::dem {
+
+// particles_NNNNNN.h5 / .xmf: position, velocity, angular velocity (world), orientation as a
+// quaternion (w, x, y, z) and as the body axes in the world frame (for glyphs), id and type.
+// `series` collects the snapshots; particles.xmf, rewritten atomically, lists them for ParaView.
+struct SnapshotSeries {
+  std::vector<std::pair<double, std::string>> snapshots;  // time, file
+};
+void write_snapshot(const std::filesystem::path& dir, const DemSystem& system,
+                    const std::string& case_text, SnapshotSeries& series);
+
+class EnergyLog {
+ public:
+  explicit EnergyLog(const std::filesystem::path& path);  // writes under the partial name
+  void write(const DemSystem& system);
+  void close();  // renames to the final name
+
+ private:
+  std::filesystem::path path_;
+  std::ofstream out_;
+};
+
+void write_checkpoint(const std::filesystem::path& path, DemSystem& system,
+                      const std::string& case_text);
+// Replaces the particles and the state of `system` (built from the same case) by the checkpoint's.
+void read_checkpoint(const std::filesystem::path& path, DemSystem& system);
+
+}  // namespace shapeflow::dem

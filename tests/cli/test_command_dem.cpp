@@ -1,0 +1,153 @@
+// `shapeflow dem` as a user runs it: a restarted run continues bit-for-bit, bad input is refused
+// before any output, and a settled bed has the packing of a random loose packing.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/io/hdf5_file.hpp"
+#include "tests/cli/run_command.hpp"
+#include "tests/core/shapes/mesh_fixtures.hpp"
+
+namespace shapeflow {
+namespace {
+
+const std::string bed = R"(
+[dem]
+time_step = 1e-5
+end_time = 0.1
+gravity = [0.0, 0.0, -9.81]
+
+[domain]
+lower = [0.0, 0.0, 0.0]
+upper = [0.03, 0.03, 0.06]
+
+[materials.soft]
+youngs_modulus = 5.0e6
+poisson_ratio = 0.45
+restitution = 0.3
+friction = 0.5
+
+[types.beads]
+shape = { kind = "sphere", d_eq = 4.0e-3 }
+material = "soft"
+density = 2500.0
+count = 120
+
+[types.rods]
+shape = { kind = "spheroid", d_eq = 4.0e-3, aspect_ratio = 2.5 }
+material = "soft"
+density = 2500.0
+spheres = 4
+count = 30
+)";
+
+class DemCommand : public testing::Test {
+ protected:
+  std::filesystem::path dir = test::fresh_temp_dir("cli-dem");
+  std::string write_case(const std::string& text) {
+    std::ofstream(dir / "case.toml") << text;
+    return (dir / "case.toml").string();
+  }
+};
+
+// CaNS tests/start_stop and issue 3: a restarted run equals an uninterrupted one, bit for bit.
+TEST_F(DemCommand, RestartContinuesBitForBit) {
+  const std::string c = write_case(bed);
+  const auto whole = dir / "whole", first = dir / "first", second = dir / "second";
+  ASSERT_EQ(test::run("dem " + c + " --set output.checkpoint_interval=0.05 -o " + whole.string())
+                .exit_code,
+            0);
+  ASSERT_EQ(test::run("dem " + c + " --set dem.end_time=0.05 -o " + first.string()).exit_code, 0);
+  const auto r = test::run("dem " + c + " --restart " + (first / "checkpoint.h5").string() +
+                           " -o " + second.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"/particles/position", "/particles/velocity", "/particles/orientation",
+                           "/particles/omega_body", "/contacts/history", "/walls/history"}) {
+    const auto a = read_hdf5_dataset(whole / "checkpoint.h5", name);
+    const auto b = read_hdf5_dataset(second / "checkpoint.h5", name);
+    ASSERT_EQ(a.values.size(), b.values.size()) << name;
+    for (std::size_t i = 0; i < a.values.size(); ++i)
+      ASSERT_EQ(a.values[i], b.values[i]) << name << " [" << i << "]";  // exactly equal
+  }
+}
+
+TEST_F(DemCommand, RefusesATimeStepThatDoesNotResolveContacts) {
+  const auto r = test::run("dem " + write_case(bed) + " --set dem.time_step=2e-4 -o " +
+                           (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("dem.time_step: a contact lasts only"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("use a time step of at most"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST_F(DemCommand, RefusesAnUnknownMaterialAndABadPoissonRatio) {
+  auto r = test::run("dem " + write_case(bed) + " --set types.beads.material=steel -o " +
+                     (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(
+      r.output.find("types.beads.material: unknown material \"steel\"; the materials are soft"),
+      std::string::npos)
+      << r.output;
+  r = test::run("dem " + write_case(bed) + " --set materials.soft.poisson_ratio=0.7 -o " +
+                (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("materials.soft.poisson_ratio: expected a number in [-1, 0.5], got 0.7"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+// A poured bed of frictional monodisperse spheres settles to a random packing between the loose
+// and the close limits, 0.55 to 0.64 (Scott & Kilgour 1969; Silbert 2010, Soft Matter 6:2918);
+// issue 3 asks for 0.58 to 0.64. Measured in the core of the bed, two diameters from the walls,
+// the floor and the free surface, by sampling.
+TEST_F(DemCommand, SettledBedReachesRandomPacking) {
+  const std::string settled = R"(
+[dem]
+time_step = 1e-5
+end_time = 0.45
+gravity = [0.0, 0.0, -9.81]
+[domain]
+lower = [0.0, 0.0, 0.0]
+upper = [0.032, 0.032, 0.1]
+[materials.soft]
+youngs_modulus = 5.0e6
+poisson_ratio = 0.45
+restitution = 0.3
+friction = 0.5
+[types.beads]
+shape = { kind = "sphere", d_eq = 4.0e-3 }
+material = "soft"
+density = 2500.0
+count = 700
+)";
+  const auto out = dir / "bed";
+  const auto r = test::run("dem " + write_case(settled) + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto x = read_hdf5_dataset(out / "checkpoint.h5", "/particles/position").values;
+  const double radius = 2e-3, d = 2 * radius;
+  double top = 0;
+  for (std::size_t i = 2; i < x.size(); i += 3) top = std::max(top, x[i]);
+  const Vec3 lo(2 * d, 2 * d, 2 * d), hi(0.032 - 2 * d, 0.032 - 2 * d, top - 2 * d);
+  ASSERT_GT(hi.z() - lo.z(), 2 * d) << "bed too shallow";
+  long inside = 0, total = 0;
+  const int n = 60;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k, ++total) {
+        const Vec3 p = lo + (hi - lo).cwiseProduct(Vec3(i + 0.5, j + 0.5, k + 0.5) / n);
+        for (std::size_t s = 0; s < x.size(); s += 3)
+          if ((p - Vec3(x[s], x[s + 1], x[s + 2])).squaredNorm() < radius * radius) {
+            ++inside;
+            break;
+          }
+      }
+  const double fraction = double(inside) / total;
+  std::printf("packing fraction %.3f in the core of the bed\n", fraction);
+  EXPECT_GT(fraction, 0.58);
+  EXPECT_LT(fraction, 0.64);
+}
+
+}  // namespace
+}  // namespace shapeflow
