@@ -42,10 +42,15 @@ validate: build
 	cd $(BUILD) && $(CTEST) -j $(JOBS) --output-on-failure -L 'validation|slow'
 
 bench: build
+	@dpkg-query -W -f='$${Status}' liggghts 2>/dev/null | grep -q "install ok installed" || \
+	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq liggghts >/dev/null)
 	$(BUILD)/bin/bench_shapes --benchmark_counters_tabular=true
+	bash bench/dem_vs_liggghts.sh $(BUILD)
 
 demo: build
 	bash studies/shapes/run.sh $(BUILD) $(PYTHON)
+	$(BUILD)/bin/shapeflow dem studies/dem/bed_spheres.toml -o $(BUILD)/studies/dem/bed
+	$(PYTHON) studies/dem/plot_energies.py $(BUILD)/studies/dem/bed
 
 format: deps
 	clang-format -i $(SOURCES)

@@ -1,5 +1,6 @@
 // `shapeflow dem CASE.toml -o DIR [--restart CHECKPOINT]`: a DEM-only run. Writes particle
 // snapshots (HDF5 + XDMF), energies.csv, checkpoints and summary.json.
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -75,13 +76,32 @@ int run_dem(const DemOptions& options) {
   write_snapshot(dir, system, case_text, series);
   Progress progress("dem", total_steps - system.step_count());
   const long first = system.step_count();
-  double max_energy = system.energies().total();
+  const double initial_energy = system.energies().total();
+  double max_energy = initial_energy;
+  double stepping = 0;  // seconds inside DemSystem::step, for the throughput figure
   while (system.step_count() < total_steps) {
+    const auto before = std::chrono::steady_clock::now();
     system.step();
+    stepping += std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
     const long n = system.step_count();
     if (energy_every && n % energy_every == 0) {
       energies.write(system);
-      max_energy = std::max(max_energy, system.energies().total());
+      const dem::Energies e = system.energies();
+      // Gravity and dissipative contacts only: the total energy may not rise above its start.
+      const double scale =
+          std::max(std::abs(initial_energy), e.translational + e.rotational + 1e-300);
+      if (system.conserves_energy() &&
+          e.total() > initial_energy + run.energy_growth_limit * scale) {
+        const std::size_t p = system.most_energetic_particle();
+        const Vec3& x = system.particles.position[p];
+        throw Error(fmt::format(
+            "step {} (t = {:.6g} s): the total energy rose from {:.6g} J to {:.6g} J: the run is "
+            "unstable (most energetic: particle {} at ({:.4g}, {:.4g}, {:.4g})); reduce "
+            "dem.time_step",
+            n, system.time(), initial_energy, e.total(), system.particles.id[p], x.x(), x.y(),
+            x.z()));
+      }
+      max_energy = std::max(max_energy, e.total());
     }
     if (output_every && n % output_every == 0) write_snapshot(dir, system, case_text, series);
     if (checkpoint_every && n % checkpoint_every == 0)
@@ -115,8 +135,9 @@ int run_dem(const DemOptions& options) {
                          {"largest_total_logged", max_energy}};
   summary["neighbour_rebuilds"] = system.neighbours().rebuilds();
   summary["wall_time"] = wall;
+  summary["step_time"] = stepping;
   summary["particle_steps_per_second"] =
-      double(system.particles.size()) * double(system.step_count() - first) / wall;
+      double(system.particles.size()) * double(system.step_count() - first) / stepping;
   summary["bytes_per_particle"] = bytes_per_particle(system);
   summary["files"] = {"particles.xmf", "energies.csv", "checkpoint.h5"};
   if (Runtime::rank() == 0) write_summary(dir, summary);

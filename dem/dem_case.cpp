@@ -82,6 +82,12 @@ void declare_dem_keys(Schema& s, const CaseFile& file) {
   s.boolean("dem.force_time_step")
       .by_default(false)
       .describe("run even if a contact is resolved by fewer than 10 steps");
+  s.real("dem.energy_growth_limit")
+      .positive()
+      .by_default(0.05)
+      .describe(
+          "stop when the total energy exceeds its largest allowed value by this fraction "
+          "(checked only without moving walls or external forces)");
   s.integer("dem.seed")
       .at_least(0)
       .by_default(std::int64_t{1})
@@ -146,6 +152,11 @@ void declare_dem_keys(Schema& s, const CaseFile& file) {
     s.string(p + "file")
         .by_default(std::string(""))
         .describe("CSV of x,y,z[,vx,vy,vz] per line for placement = \"file\"");
+    s.real(p + "lattice_spacing")
+        .with_unit("m")
+        .at_least(0)
+        .by_default(0.0)
+        .describe("centre distance on the lattice (0: particles just apart)");
     s.real_list(p + "velocity").with_unit("m/s").by_default(zero3()).describe("initial velocity");
     s.string(p + "orientation")
         .one_of({"random", "aligned"})
@@ -289,7 +300,10 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
       continue;
     }
     if (placement == "lattice") {
-      const double spacing = 2 * r * 1.001;
+      const double spacing =
+          c.real(p + "lattice_spacing") > 0 ? c.real(p + "lattice_spacing") : 2 * r * 1.001;
+      if (spacing < 2 * r)
+        c.fail(p + "lattice_spacing", "is smaller than the particle: they would overlap");
       const Eigen::Vector3i n = ((hi - lo).array() / spacing).floor().cast<int>();
       long made = 0;
       for (int iz = 0; iz < n.z() && made < count; ++iz)
@@ -342,6 +356,7 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
                     resolved, run.impact_speed, run.steps_per_contact, run.steps_per_rayleigh,
                     settings.time_step * resolved / 10));
 
+  run.energy_growth_limit = c.real("dem.energy_growth_limit");
   run.end_time = c.real("dem.end_time");
   run.output_interval = c.real("output.interval");
   run.energy_interval =

@@ -17,6 +17,7 @@ struct DemRun {
   double end_time = 0;
   double output_interval = 0, checkpoint_interval = 0, energy_interval = 0;
   double impact_speed = 0;
+  double energy_growth_limit = 0.05;
   double steps_per_contact = 0, steps_per_rayleigh = 0;
 };
 

@@ -56,21 +56,36 @@ void DemSystem::initialise() {
 }
 
 void DemSystem::update_sub_spheres() {
-  subs_.clear();
+  std::size_t count = 0;
+  for (std::size_t p = 0; p < particles.size(); ++p)
+    count += types_[particles.type[p]].spheres.size();
+  if (subs_.size() != count) {
+    subs_.centre.resize(count);
+    subs_.arm.resize(count);
+    subs_.radius.resize(count);
+    subs_.owner.resize(count);
+    subs_.key.resize(count);
+  }
+  std::size_t a = 0;
   for (std::size_t p = 0; p < particles.size(); ++p) {
     const auto& t = types_[particles.type[p]];
-    for (std::size_t k = 0; k < t.spheres.size(); ++k) {
+    for (std::size_t k = 0; k < t.spheres.size(); ++k, ++a) {
       const Vec3 arm =
           t.is_sphere ? Vec3::Zero() : Vec3(particles.orientation[p] * t.spheres[k].centre);
-      subs_.centre.push_back(particles.position[p] + arm);
-      subs_.arm.push_back(arm);
-      subs_.radius.push_back(t.spheres[k].radius);
-      subs_.owner.push_back(int(p));
-      subs_.key.push_back(particles.id[p] * 1024 + std::int64_t(k));
+      subs_.centre[a] = particles.position[p] + arm;
+      subs_.arm[a] = arm;
+      subs_.radius[a] = t.spheres[k].radius;
+      subs_.owner[a] = int(p);
+      subs_.key[a] = particles.id[p] * 1024 + std::int64_t(k);
     }
   }
   if (wall_history_.size() != subs_.size() * walls_.size())
     wall_history_.assign(subs_.size() * walls_.size(), ContactHistory{});
+  if (wall_active_.size() != wall_history_.size()) {
+    wall_active_.resize(wall_history_.size());
+    for (std::size_t k = 0; k < wall_history_.size(); ++k)
+      wall_active_[k] = wall_history_[k].max_overlap != 0;
+  }
 }
 
 void DemSystem::apply(int p, const Vec3& force, const Vec3& arm) {
@@ -85,7 +100,7 @@ void DemSystem::contact(int a, int b, ContactHistory& history) {
   const double ra = subs_.radius[a], rb = subs_.radius[b];
   const double overlap = ra + rb - distance;
   if (overlap <= 0) {
-    history = ContactHistory{};  // the contact has ended: its history goes
+    if (history.max_overlap != 0) history = ContactHistory{};  // the contact has ended
     return;
   }
   const int i = subs_.owner[a], j = subs_.owner[b];
@@ -119,14 +134,19 @@ void DemSystem::contact(int a, int b, ContactHistory& history) {
   ++contacts_;
 }
 
-void DemSystem::wall_contact(int a, const Wall& wall, ContactHistory& history) {
+void DemSystem::wall_contact(int a, const Wall& wall, ContactHistory& history,
+                             std::uint8_t& active) {
   const double distance = wall.distance(subs_.centre[a]);
   const double r = subs_.radius[a];
   const double overlap = r - distance;
   if (overlap <= 0) {
-    history = ContactHistory{};
+    if (active) {  // the contact has ended: its history goes
+      history = ContactHistory{};
+      active = 0;
+    }
     return;
   }
+  active = 1;
   const int i = subs_.owner[a];
   if (overlap > settings_.max_overlap_fraction * r)
     throw Error(
@@ -166,7 +186,8 @@ void DemSystem::compute_forces() {
   for (auto& pair : neighbours_.pairs()) contact(pair.a, pair.b, pair.history);
   for (std::size_t a = 0; a < subs_.size(); ++a)
     for (std::size_t w = 0; w < walls_.size(); ++w)
-      wall_contact(int(a), walls_[w], wall_history_[a * walls_.size() + w]);
+      wall_contact(int(a), walls_[w], wall_history_[a * walls_.size() + w],
+                   wall_active_[a * walls_.size() + w]);
 }
 
 void DemSystem::integrate() {
@@ -222,6 +243,7 @@ void DemSystem::restore(const State& s) {
   for (std::size_t w = 0; w < walls_.size() && w < s.wall_points.size(); ++w)
     walls_[w].point = s.wall_points[w];
   wall_history_ = s.wall_history;
+  wall_active_.clear();  // rebuilt from the histories at the next step
   neighbours_.restore(s.pair_history);
 }
 
@@ -241,6 +263,35 @@ Energies DemSystem::energies() const {
   }
   e.elastic = elastic_;
   return e;
+}
+
+std::size_t DemSystem::most_energetic_particle() const {
+  std::size_t best = 0;
+  double most = -1;
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    const auto& t = types_[particles.type[p]];
+    const double e =
+        0.5 * t.mass * particles.velocity[p].squaredNorm() +
+        0.5 * particles.omega_body[p].dot(t.inertia.cwiseProduct(particles.omega_body[p]));
+    if (e > most) {
+      most = e;
+      best = p;
+    }
+  }
+  return best;
+}
+
+bool DemSystem::conserves_energy() const {
+  for (const auto& w : walls_)
+    if (w.velocity.squaredNorm() > 0) return false;
+  // Falling through a periodic direction gains potential energy without bound.
+  for (int k = 0; k < 3; ++k)
+    if (domain_.periodic[k] && settings_.gravity(k) != 0) return false;
+  for (std::size_t p = 0; p < particles.size(); ++p)
+    if (particles.external_force[p].squaredNorm() > 0 ||
+        particles.external_torque[p].squaredNorm() > 0)
+      return false;
+  return true;
 }
 
 double DemSystem::steps_per_contact(double speed) const {

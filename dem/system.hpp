@@ -2,6 +2,7 @@
 // The DEM: particle types, particles, walls and the contact laws, advanced in time by
 //   compute_forces()  gravity, external forces, sub-sphere contacts and wall contacts at step n;
 //   integrate()       translation by symplectic Euler, rotation by the chosen quaternion scheme.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +46,11 @@ class DemSystem {
   void step();
 
   Energies energies() const;
+  // The particle with the largest kinetic energy (where an instability shows first).
+  std::size_t most_energetic_particle() const;
+  // False where something does work on the particles: moving walls, external forces, gravity
+  // along a periodic direction.
+  bool conserves_energy() const;
 
   // Everything beyond the particles that a restart needs to continue bit-for-bit. Taking it also
   // makes the next step rebuild the neighbour list, as the restarted run will.
@@ -82,7 +88,7 @@ class DemSystem {
   void compute_forces();
   void integrate();
   void contact(int a, int b, ContactHistory& history);
-  void wall_contact(int a, const Wall& wall, ContactHistory& history);
+  void wall_contact(int a, const Wall& wall, ContactHistory& history, std::uint8_t& active);
   void apply(int p, const Vec3& force, const Vec3& arm);
 
   std::vector<ParticleType> types_;
@@ -96,6 +102,7 @@ class DemSystem {
   SubSpheres subs_;
   NeighbourList neighbours_;
   std::vector<ContactHistory> wall_history_;  // [sub-sphere * walls + wall]
+  std::vector<std::uint8_t> wall_active_;     // the same, 1 byte each: most walls are far
   std::vector<Vec3> omega_world_;
   double elastic_ = 0;
   double time_ = 0;

@@ -81,6 +81,21 @@ TEST_F(DemCommand, RefusesATimeStepThatDoesNotResolveContacts) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
+TEST_F(DemCommand, AnUnstableRunStopsWithStepPlaceAndCause) {
+  // Forced through the time-step check at 20 times the allowed step, the bed blows up: the run
+  // must stop with the step, the particle, where it is and why, and exit non-zero.
+  const auto r = test::run("dem " + write_case(bed) +
+                           " --set dem.time_step=2e-4 --set dem.force_time_step=true -o " +
+                           (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("shapeflow: error: step "), std::string::npos) << r.output;
+  const bool named_cause = r.output.find("overlap") != std::string::npos ||
+                           r.output.find("the total energy rose") != std::string::npos;
+  EXPECT_TRUE(named_cause) << r.output;
+  EXPECT_NE(r.output.find("particle"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));
+}
+
 TEST_F(DemCommand, RefusesAnUnknownMaterialAndABadPoissonRatio) {
   auto r = test::run("dem " + write_case(bed) + " --set types.beads.material=steel -o " +
                      (dir / "out").string());

@@ -36,10 +36,18 @@ Vec3 angular_momentum_world(const Quat& q, const Vec3& w) {
 TEST(RotationIntegrators, QuaternionStaysUnitOverAMillionSteps) {
   for (const auto& name : rotation_integrator_names()) {
     const auto scheme = make_rotation_integrator(name);
-    const Trajectory r = integrate(*scheme, Vec3(0.3, 2.0, -0.7), Vec3::Zero(), 1e-3, 1'000'000);
+    const Vec3 w0(0.3, 2.0, -0.7);
+    const Trajectory r = integrate(*scheme, w0, Vec3::Zero(), 1e-3, 1'000'000);
     // No renormalisation: products of unit quaternions keep |q| = 1 to accumulated rounding,
     // about sqrt(steps) * 1e-16.
     EXPECT_NEAR(r.state.orientation.norm(), 1.0, 1e-12) << name;
+    const Vec3 l0 = angular_momentum_world(Quat::Identity(), w0);
+    std::printf(
+        "%s: over 1e6 steps (dt = 1e-3, |w| dt = 2.1e-3): | |q| - 1 | = %.2g, energy drift "
+        "%.3g, angular momentum drift %.3g\n",
+        name.c_str(), std::abs(r.state.orientation.norm() - 1.0),
+        (kinetic_energy(r.omega) - kinetic_energy(w0)) / kinetic_energy(w0),
+        (angular_momentum_world(r.state.orientation, r.omega) - l0).norm() / l0.norm());
   }
 }
 
