@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/error.hpp"
+
 namespace shapeflow {
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -32,6 +34,15 @@ std::optional<std::string> nearest_name(const std::string& word,
     }
   }
   return best;
+}
+
+void throw_unknown_name(const std::string& what, const std::string& name,
+                        const std::vector<std::string>& names) {
+  std::string message = "unknown " + what + " \"" + name + "\"";
+  if (auto guess = nearest_name(name, names)) message += "; did you mean " + *guess + "?";
+  message += names.empty() ? "" : "; the " + what + "s are";
+  for (std::size_t i = 0; i < names.size(); ++i) message += (i ? ", " : " ") + names[i];
+  throw InputError(message);
 }
 
 }  // namespace shapeflow

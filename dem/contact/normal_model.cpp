@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/error.hpp"
+#include "core/input/did_you_mean.hpp"
 #include "dem/contact/normal_hertz_damped.hpp"
 #include "dem/contact/normal_walton_braun.hpp"
 
@@ -24,8 +24,7 @@ std::vector<std::string> normal_model_names() {
 NormalModelPtr make_normal_model(const std::string& name) {
   if (name == "walton_braun") return std::make_unique<NormalWaltonBraun>();
   if (name == "hertz_damped") return std::make_unique<NormalHertzDamped>();
-  throw InputError("unknown normal contact model \"" + name +
-                   "\"; the models are walton_braun, hertz_damped");
+  throw_unknown_name("normal contact model", name, normal_model_names());
 }
 
 }  // namespace shapeflow::dem

@@ -18,7 +18,8 @@ struct ContactHistory {
 struct NormalCoefficients {
   double stiffness = 0;            // K_n = 4/3 E* sqrt(R*) (paper eq 6, loading)
   double unloading_stiffness = 0;  // Walton-Braun
-  double damping = 0;  // damped Hertz: c in c delta^(1/4) d(delta)/dt; Walton-Braun: 1 - e^2
+  double damping = 0;              // damped Hertz: c in c delta^(1/4) d(delta)/dt
+  double plastic_fraction = 0;     // Walton-Braun: delta_0 / delta_max = 1 - e^2
 };
 
 class NormalModel {

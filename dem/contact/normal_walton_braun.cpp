@@ -14,7 +14,7 @@ NormalCoefficients NormalWaltonBraun::coefficients(const PairProperties& pair,
   NormalCoefficients c;
   c.stiffness = 4.0 / 3.0 * pair.effective_youngs * std::sqrt(effective_radius);
   c.unloading_stiffness = c.stiffness * pair.model_parameter;
-  c.damping = 1.0 - pair.restitution * pair.restitution;  // delta_0 / delta_max
+  c.plastic_fraction = 1.0 - pair.restitution * pair.restitution;
   return c;
 }
 
@@ -24,8 +24,8 @@ double NormalWaltonBraun::force(const NormalCoefficients& c, double overlap, dou
     history.max_overlap = overlap;
     return c.stiffness * overlap * std::sqrt(overlap);
   }
-  // delta_0 = delta_max (1 - (K_l/K_u)^(2/3)) = delta_max (1 - e^2), stored in c.damping.
-  const double plastic = history.max_overlap * c.damping;
+  // delta_0 = delta_max (1 - (K_l/K_u)^(2/3)) = delta_max (1 - e^2).
+  const double plastic = history.max_overlap * c.plastic_fraction;
   const double elastic = overlap - plastic;
   return elastic > 0 ? c.unloading_stiffness * elastic * std::sqrt(elastic) : 0.0;
 }

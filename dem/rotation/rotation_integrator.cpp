@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/error.hpp"
+#include "core/input/did_you_mean.hpp"
 #include "dem/rotation/seelen_2016.hpp"
 #include "dem/rotation/zhao_van_wachem_2013.hpp"
 
@@ -32,8 +32,7 @@ std::vector<std::string> rotation_integrator_names() {
 RotationIntegratorPtr make_rotation_integrator(const std::string& name) {
   if (name == "zhao_van_wachem_2013") return std::make_unique<ZhaoVanWachem2013>();
   if (name == "seelen_2016") return std::make_unique<Seelen2016>();
-  throw InputError("unknown rotation integrator \"" + name +
-                   "\"; the integrators are zhao_van_wachem_2013, seelen_2016");
+  throw_unknown_name("rotation integrator", name, rotation_integrator_names());
 }
 
 }  // namespace shapeflow::dem

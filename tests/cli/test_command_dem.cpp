@@ -118,27 +118,11 @@ TEST_F(DemCommand, RefusesAnUnknownMaterialAndABadPoissonRatio) {
 // issue 3 asks for 0.58 to 0.64. Measured in the core of the bed, two diameters from the walls,
 // the floor and the free surface, by sampling.
 TEST_F(DemCommand, SettledBedReachesRandomPacking) {
-  const std::string settled = R"(
-[dem]
-time_step = 1e-5
-end_time = 0.45
-gravity = [0.0, 0.0, -9.81]
-[domain]
-lower = [0.0, 0.0, 0.0]
-upper = [0.032, 0.032, 0.1]
-[materials.soft]
-youngs_modulus = 5.0e6
-poisson_ratio = 0.45
-restitution = 0.3
-friction = 0.5
-[types.beads]
-shape = { kind = "sphere", d_eq = 4.0e-3 }
-material = "soft"
-density = 2500.0
-count = 700
-)";
   const auto out = dir / "bed";
-  const auto r = test::run("dem " + write_case(settled) + " -o " + out.string());
+  const auto r = test::run("dem " + write_case(bed) +
+                           " --set types.beads.count=700 --set types.rods.count=0"
+                           " --set domain.upper=[0.032,0.032,0.1] --set dem.end_time=0.45 -o " +
+                           out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto x = read_hdf5_dataset(out / "checkpoint.h5", "/particles/position").values;
   const double radius = 2e-3, d = 2 * radius;
