@@ -1,4 +1,3 @@
 # Benchmarks print figures (`make bench`); timing never goes into tests.
-find_package(benchmark REQUIRED)
 add_executable(bench_shapes bench_shapes.cpp)
 target_link_libraries(bench_shapes PRIVATE shapeflow_core benchmark::benchmark)

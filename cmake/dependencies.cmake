@@ -18,3 +18,25 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Python3 COMPONENTS Interpreter)
+
+# PETSc must carry hypre (the pressure solve's preconditioner); hypre and FFTW (MPI) are also
+# found directly, for the solvers that call them without PETSc.
+include(CheckSymbolExists)
+set(CMAKE_REQUIRED_INCLUDES ${PETSC_INCLUDE_DIRS})
+check_symbol_exists(PETSC_HAVE_HYPRE petscconf.h SHAPEFLOW_PETSC_HAS_HYPRE)
+unset(CMAKE_REQUIRED_INCLUDES)
+if(NOT SHAPEFLOW_PETSC_HAS_HYPRE)
+  message(FATAL_ERROR "PETSc was built without hypre; shapeflow needs the Debian petsc-dev build")
+endif()
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY HYPRE REQUIRED)
+add_library(shapeflow_hypre INTERFACE)
+target_include_directories(shapeflow_hypre SYSTEM INTERFACE ${HYPRE_INCLUDE_DIR})
+target_link_libraries(shapeflow_hypre INTERFACE ${HYPRE_LIBRARY})
+
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
+find_library(FFTW_MPI_LIBRARY fftw3_mpi REQUIRED)
+add_library(shapeflow_fftw_mpi INTERFACE)
+target_link_libraries(shapeflow_fftw_mpi INTERFACE ${FFTW_MPI_LIBRARY} PkgConfig::FFTW MPI::MPI_C)
+
+find_package(benchmark REQUIRED)

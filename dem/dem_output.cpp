@@ -47,6 +47,7 @@ void write_snapshot(const std::filesystem::path& dir, const DemSystem& system,
   const std::string name = fmt::format("particles_{:06d}", series.snapshots.size());
   Hdf5Writer h5(dir / (name + ".h5"), MPI_COMM_WORLD);
   h5.attribute("code_version", code_version());
+  h5.attribute("date", utc_timestamp());
   h5.attribute("case", case_text);
   h5.attribute("time", system.time());
   h5.write_rows("/position", rows(n, 3, [&](std::size_t i, auto& o) { push(o, p.position[i]); }),

@@ -184,10 +184,14 @@ void DemSystem::compute_forces() {
   elastic_ = 0;
   contacts_ = 0;
   for (auto& pair : neighbours_.pairs()) contact(pair.a, pair.b, pair.history);
-  for (std::size_t a = 0; a < subs_.size(); ++a)
-    for (std::size_t w = 0; w < walls_.size(); ++w)
-      wall_contact(int(a), walls_[w], wall_history_[a * walls_.size() + w],
-                   wall_active_[a * walls_.size() + w]);
+  // Wall by wall, a tight pass over the sub-spheres finds the few that touch it (or just left it).
+  const std::size_t nw = walls_.size();
+  for (std::size_t w = 0; w < nw; ++w) {
+    const Vec3 point = walls_[w].point, normal = walls_[w].normal;
+    for (std::size_t a = 0; a < subs_.size(); ++a)
+      if ((subs_.centre[a] - point).dot(normal) < subs_.radius[a] || wall_active_[a * nw + w])
+        wall_contact(int(a), walls_[w], wall_history_[a * nw + w], wall_active_[a * nw + w]);
+  }
 }
 
 void DemSystem::integrate() {
