@@ -12,6 +12,7 @@ add_library(shapeflow_dem
   wall.cpp
   neighbour_list.cpp
   system.cpp
+  placement.cpp
   dem_case.cpp
   dem_output.cpp
 )

@@ -3,55 +3,17 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
-#include <cctype>
-#include <fstream>
-#include <map>
-#include <random>
-#include <sstream>
 
 #include "core/error.hpp"
 #include "core/shapes/shape_factory.hpp"
+#include "dem/placement.hpp"
 
 namespace shapeflow::dem {
 
 namespace {
-
-Vec3 vec3(const Case& c, const std::string& key) {
-  const auto& v = c.real_list(key);
-  if (v.size() != 3) c.fail(key, fmt::format("expected 3 numbers, got {}", v.size()));
-  return {v[0], v[1], v[2]};
-}
-
 std::vector<double> zero3() {
   return {0.0, 0.0, 0.0};
 }
-
-// A uniformly distributed random rotation (Shoemake 1992).
-Quat random_orientation(std::mt19937_64& random) {
-  std::uniform_real_distribution<double> u(0, 1);
-  const double u1 = u(random), u2 = 2 * pi * u(random), u3 = 2 * pi * u(random);
-  return Quat(std::sqrt(u1) * std::cos(u3), std::sqrt(1 - u1) * std::sin(u2),
-              std::sqrt(1 - u1) * std::cos(u2), std::sqrt(u1) * std::sin(u3));
-}
-
-struct Placed {
-  Vec3 x;
-  double r;
-};
-
-// Placed particles by cell of the size of the largest particle, for the overlap test of random
-// insertion (non-periodic neighbours only: insertion keeps clear of periodic images by the margin
-// of the region).
-struct PlacementGrid {
-  double cell;
-  std::map<std::array<long, 3>, std::vector<int>> cells;
-  std::array<long, 3> key(const Vec3& x) const {
-    return {long(std::floor(x.x() / cell)), long(std::floor(x.y() / cell)),
-            long(std::floor(x.z() / cell))};
-  }
-};
-
 }  // namespace
 
 void declare_dem_keys(Schema& s, const CaseFile& file) {
@@ -198,7 +160,7 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
     return int(it - material_names.begin());
   };
 
-  Domain domain{vec3(c, "domain.lower"), vec3(c, "domain.upper"), {false, false, false}};
+  Domain domain{c.vec3("domain.lower"), c.vec3("domain.upper"), {false, false, false}};
   if ((domain.upper - domain.lower).minCoeff() <= 0)
     c.fail("domain.upper", "must exceed domain.lower in every direction");
   for (char ch : c.string("domain.periodic")) {
@@ -226,114 +188,27 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
   }
   for (const auto& w : file.instances("walls")) {
     const std::string p = "walls." + w + ".";
-    const Vec3 normal = vec3(c, p + "normal");
+    const Vec3 normal = c.vec3(p + "normal");
     if (normal.norm() == 0) c.fail(p + "normal", "must not be zero");
-    walls.push_back({w, vec3(c, p + "point"), normal.normalized(), vec3(c, p + "velocity"),
+    walls.push_back({w, c.vec3(p + "point"), normal.normalized(), c.vec3(p + "velocity"),
                      material_index(p + "material")});
   }
 
   DemSettings settings;
   settings.time_step = c.real("dem.time_step");
-  settings.gravity = vec3(c, "dem.gravity");
+  settings.gravity = c.vec3("dem.gravity");
   settings.skin = c.real("dem.skin");
   run.system = std::make_unique<DemSystem>(
       types, materials, walls, domain, make_normal_model(c.string("dem.normal_model")),
       make_rotation_integrator(c.string("dem.integrator")), settings);
   DemSystem& system = *run.system;
 
-  // Placement.
-  std::mt19937_64 random(std::uint64_t(c.integer("dem.seed")));
-  std::vector<Placed> placed;
-  double largest = 0;
-  for (const auto& t : types) largest = std::max(largest, t.bounding_radius);
-  PlacementGrid grid{2 * largest, {}};
-  std::int64_t next_id = 0;
+  // Placement, type by type, none overlapping another.
+  Placement placement(types, std::uint64_t(c.integer("dem.seed")));
   double fastest = 0;
-  for (std::size_t k = 0; k < types.size(); ++k) {
-    const std::string p = "types." + run.type_names[k] + ".";
-    const long count = long(c.integer(p + "count"));
-    const auto& t = types[k];
-    Vec3 lo = domain.lower, hi = domain.upper;
-    if (!c.real_list(p + "region_lower").empty()) lo = vec3(c, p + "region_lower");
-    if (!c.real_list(p + "region_upper").empty()) hi = vec3(c, p + "region_upper");
-    const Vec3 velocity = vec3(c, p + "velocity");
-    fastest = std::max(fastest, velocity.norm());
-    const bool aligned = c.string(p + "orientation") == "aligned" || t.is_sphere;
-    const double r = t.bounding_radius;
-    auto free_at = [&](const Vec3& x) {
-      const auto key = grid.key(x);
-      for (long dz = -1; dz <= 1; ++dz)
-        for (long dy = -1; dy <= 1; ++dy)
-          for (long dx = -1; dx <= 1; ++dx) {
-            const auto it = grid.cells.find({key[0] + dx, key[1] + dy, key[2] + dz});
-            if (it == grid.cells.end()) continue;
-            for (int q : it->second)
-              if ((x - placed[q].x).norm() < r + placed[q].r) return false;
-          }
-      return true;
-    };
-    auto add = [&](const Vec3& x, const Vec3& v) {
-      system.particles.add(next_id++, int(k), x, v,
-                           aligned ? Quat::Identity() : random_orientation(random));
-      grid.cells[grid.key(x)].push_back(int(placed.size()));
-      placed.push_back({x, r});
-    };
-    const std::string placement = c.string(p + "placement");
-    if (placement == "file") {
-      const auto path = c.resolve_path(p + "file");
-      std::ifstream in(path);
-      if (!in) c.fail(p + "file", "cannot open " + path.string());
-      std::string line;
-      long number = 0;
-      while (std::getline(in, line)) {
-        ++number;
-        if (line.empty() || line[0] == '#' || std::isalpha(static_cast<unsigned char>(line[0])))
-          continue;
-        std::replace(line.begin(), line.end(), ',', ' ');
-        std::istringstream fields(line);
-        double x, y, z, vx = velocity.x(), vy = velocity.y(), vz = velocity.z();
-        if (!(fields >> x >> y >> z))
-          throw InputError(fmt::format("{}:{}: expected x, y, z", path.string(), number));
-        fields >> vx >> vy >> vz;
-        add({x, y, z}, {vx, vy, vz});
-      }
-      continue;
-    }
-    if (placement == "lattice") {
-      const double spacing =
-          c.real(p + "lattice_spacing") > 0 ? c.real(p + "lattice_spacing") : 2 * r * 1.001;
-      if (spacing < 2 * r)
-        c.fail(p + "lattice_spacing", "is smaller than the particle: they would overlap");
-      const Eigen::Vector3i n = ((hi - lo).array() / spacing).floor().cast<int>();
-      long made = 0;
-      for (int iz = 0; iz < n.z() && made < count; ++iz)
-        for (int iy = 0; iy < n.y() && made < count; ++iy)
-          for (int ix = 0; ix < n.x() && made < count; ++ix, ++made)
-            add(lo + spacing * Vec3(ix + 0.5, iy + 0.5, iz + 0.5), velocity);
-      if (made < count)
-        c.fail(p + "count",
-               fmt::format("only {} of {} particles fit on a lattice in the region", made, count));
-      continue;
-    }
-    // Random sequential insertion of the bounding spheres; a uniform grid keeps it O(N).
-    std::uniform_real_distribution<double> u(0, 1);
-    long made = 0, attempts = 0;
-    const Vec3 room = (hi - lo).array() - 2 * r;
-    if (room.minCoeff() <= 0 && count > 0)
-      c.fail(p + "region_upper", "the region is smaller than one particle");
-    while (made < count) {
-      if (++attempts > 200 * (count + 100))
-        c.fail(p + "count",
-               fmt::format("placed only {} of {} particles in the region without "
-                           "overlap; enlarge the region or use placement = \"lattice\"",
-                           made, count));
-      const Vec3 x = lo + Vec3::Constant(r) +
-                     Vec3(u(random) * room.x(), u(random) * room.y(), u(random) * room.z());
-      if (!free_at(x)) continue;
-      add(x, velocity);
-      ++made;
-    }
-  }
+  for (std::size_t k = 0; k < types.size(); ++k)
+    fastest = std::max(fastest, placement.place(c, "types." + run.type_names[k] + ".", int(k),
+                                                domain, system.particles));
   system.initialise();
 
   // Time-step check against the stiffest pair (issue 3: at least 10 steps per contact).

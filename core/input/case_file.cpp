@@ -260,6 +260,12 @@ const std::vector<double>& Case::real_list(const std::string& key) const {
   return std::get<std::vector<double>>(value(key));
 }
 
+Vec3 Case::vec3(const std::string& key) const {
+  const auto& v = real_list(key);
+  if (v.size() != 3) fail(key, fmt::format("expected 3 numbers, got {}", v.size()));
+  return {v[0], v[1], v[2]};
+}
+
 std::string Case::where(const std::string& key) const {
   const auto it = where_.find(key);
   return it == where_.end() ? path_.string() : it->second;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/input/schema.hpp"
+#include "core/math.hpp"
 
 namespace shapeflow {
 
@@ -51,6 +52,8 @@ class Case {
   bool boolean(const std::string& key) const;
   const std::string& string(const std::string& key) const;
   const std::vector<double>& real_list(const std::string& key) const;
+  // A list of exactly three numbers (a point, a direction); another length is an input error.
+  Vec3 vec3(const std::string& key) const;
 
   std::string where(const std::string& key) const;
   // For checks that need more than one key or the file system (a mesh file that does not exist).

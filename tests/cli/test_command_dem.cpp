@@ -96,6 +96,27 @@ TEST_F(DemCommand, AnUnstableRunStopsWithStepPlaceAndCause) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));
 }
 
+TEST_F(DemCommand, PlacesOnALatticeAndRefusesWhatDoesNotFit) {
+  const std::string c = write_case(bed);
+  const auto out = dir / "lattice";
+  auto r = test::run("dem " + c +
+                     " --set types.beads.placement=lattice --set types.rods.count=0"
+                     " --set types.beads.lattice_spacing=0.005 --set dem.end_time=1e-5 -o " +
+                     out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto x = read_hdf5_dataset(out / "checkpoint.h5", "/particles/position").values;
+  ASSERT_EQ(x.size(), 3u * 120);
+  // Cell centres of a 5 mm lattice from the domain's corner: (i + 1/2) 5 mm.
+  EXPECT_NEAR(x[0], 0.0025, 1e-9);
+  EXPECT_NEAR(x[3] - x[0], 0.005, 1e-9);
+  r = test::run("dem " + c +
+                " --set types.beads.placement=lattice --set types.beads.count=100000 -o " +
+                (dir / "too-many").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("types.beads.count: only"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "too-many"));
+}
+
 TEST_F(DemCommand, RefusesAnUnknownMaterialAndABadPoissonRatio) {
   auto r = test::run("dem " + write_case(bed) + " --set types.beads.material=steel -o " +
                      (dir / "out").string());
