@@ -171,9 +171,69 @@ void DemSystem::wall_contact(int a, const Wall& wall, ContactHistory& history,
   ++contacts_;
 }
 
+// Particles in the order of the cells they lie in (z, then y, then x), so that the two particles of
+// a contact are near each other in memory (as LIGGGHTS's atom_modify sort). Done with each
+// neighbour-list rebuild; the order depends on the positions and the previous order only, so a
+// restarted run sorts exactly as the uninterrupted one.
+void DemSystem::sort_particles() {
+  const std::size_t n = particles.size();
+  if (n < 2) return;
+  double reach = 0;
+  for (const auto& t : types_) reach = std::max(reach, 2 * t.bounding_radius);
+  const Vec3 length = domain_.length();
+  Eigen::Vector3i cells;
+  for (int k = 0; k < 3; ++k) cells(k) = std::max(1, int(length(k) / reach));
+  std::vector<long> key(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    long c[3];
+    for (int k = 0; k < 3; ++k)
+      c[k] = std::clamp(long((particles.position[p](k) - domain_.lower(k)) / length(k) * cells(k)),
+                        0L, long(cells(k) - 1));
+    key[p] = (c[2] * cells.y() + c[1]) * cells.x() + c[0];
+  }
+  std::vector<std::size_t> order(n);
+  for (std::size_t p = 0; p < n; ++p) order[p] = p;
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return key[a] < key[b]; });
+
+  // Wall histories move with their sub-spheres: each particle's block of sub-spheres x walls.
+  const std::size_t nw = walls_.size();
+  std::vector<std::size_t> first_sub(n + 1, 0);
+  for (std::size_t p = 0; p < n; ++p)
+    first_sub[p + 1] = first_sub[p] + types_[particles.type[p]].spheres.size();
+  std::vector<ContactHistory> history;
+  std::vector<std::uint8_t> active;
+  history.reserve(wall_history_.size());
+  active.reserve(wall_active_.size());
+  for (std::size_t p : order)
+    for (std::size_t k = first_sub[p] * nw; k < first_sub[p + 1] * nw; ++k) {
+      history.push_back(wall_history_[k]);
+      active.push_back(wall_active_[k]);
+    }
+  wall_history_.swap(history);
+  wall_active_.swap(active);
+  auto permute = [&](auto& field) {
+    auto copy = field;
+    for (std::size_t i = 0; i < n; ++i) field[i] = copy[order[i]];
+  };
+  permute(particles.id);
+  permute(particles.type);
+  permute(particles.position);
+  permute(particles.velocity);
+  permute(particles.orientation);
+  permute(particles.omega_body);
+  permute(particles.force);
+  permute(particles.torque);
+  permute(particles.external_force);
+  permute(particles.external_torque);
+}
+
 void DemSystem::compute_forces() {
   update_sub_spheres();
-  if (neighbours_.needs_rebuild(subs_)) neighbours_.rebuild(subs_);
+  if (neighbours_.needs_rebuild(subs_)) {
+    sort_particles();
+    update_sub_spheres();
+    neighbours_.rebuild(subs_);
+  }
   omega_world_.resize(particles.size());
   for (std::size_t p = 0; p < particles.size(); ++p) {
     const auto& t = types_[particles.type[p]];

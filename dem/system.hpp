@@ -85,6 +85,7 @@ class DemSystem {
 
  private:
   void update_sub_spheres();
+  void sort_particles();
   void compute_forces();
   void integrate();
   void contact(int a, int b, ContactHistory& history);

@@ -59,11 +59,13 @@ TEST(NormalWaltonBraun, TwoEqualSpheresHeadOnMatchHertz) {
   long in_contact = 0;
   for (long n = 0; n < 10'000'000; ++n) {
     system->step();
-    const double gap = system->particles.position[0].z() - system->particles.position[1].z();
+    // The DEM may reorder particles (by cell); the upper one is the one with the larger z.
+    const auto& x = system->particles.position;
+    const double gap = std::abs(x[0].z() - x[1].z());
     if (system->contacts() > 0) {
       ++in_contact;
       peak_overlap = std::max(peak_overlap, 2 * radius - gap);
-      peak_force = std::max(peak_force, system->particles.force[0].z());
+      peak_force = std::max(peak_force, std::abs(system->particles.force[0].z()));
     } else if (in_contact > 0)
       break;
   }
@@ -96,7 +98,9 @@ TEST(NormalModels, MeasuredRestitutionEqualsInput) {
         pair->initialise();
         test::run_through_contact(*pair);
         const double approach = 2 * speed;
-        const double separation = pair->particles.velocity[0].z() - pair->particles.velocity[1].z();
+        const auto& p = pair->particles;
+        const int upper = p.position[0].z() > p.position[1].z() ? 0 : 1;
+        const double separation = p.velocity[upper].z() - p.velocity[1 - upper].z();
         EXPECT_NEAR(separation / approach, e, 0.01 * e) << law << ", pair, e = " << e;
       }
 }
