@@ -175,9 +175,8 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
   for (const auto& t : run.type_names) {
     const std::string p = "types." + t + ".";
     const ShapePtr shape = make_shape(c, p + "shape");
-    run.densities.push_back(c.real(p + "density"));
     types.push_back(make_particle_type(t, *shape, int(c.integer(p + "spheres")),
-                                       run.densities.back(), material_index(p + "material")));
+                                       c.real(p + "density"), material_index(p + "material")));
   }
 
   std::vector<Wall> walls;
@@ -220,7 +219,7 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
     run.impact_speed = std::max({fastest, std::sqrt(2 * g * drop), 0.1});
   }
   run.steps_per_contact = system.steps_per_contact(run.impact_speed);
-  run.steps_per_rayleigh = system.steps_per_rayleigh_time(run.densities);
+  run.steps_per_rayleigh = system.steps_per_rayleigh_time();
   const double resolved = std::min(run.steps_per_contact, run.steps_per_rayleigh);
   if (resolved < 10 && !c.boolean("dem.force_time_step"))
     c.fail(

@@ -13,7 +13,6 @@ namespace shapeflow::dem {
 struct DemRun {
   std::unique_ptr<DemSystem> system;
   std::vector<std::string> type_names;
-  std::vector<double> densities;  // per type
   double end_time = 0;
   double output_interval = 0, checkpoint_interval = 0, energy_interval = 0;
   double impact_speed = 0;

@@ -12,6 +12,7 @@ ParticleType make_particle_type(const std::string& name, const Shape& shape, int
   t.name = name;
   t.material = material;
   const MassProperties m = shape.mass_properties();
+  t.density = density;
   t.mass = density * m.volume;
   const Mat3 inertia = density * m.inertia_per_density;
   // Our shapes sit in their principal frame; check rather than assume.

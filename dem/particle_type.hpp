@@ -11,6 +11,7 @@ namespace shapeflow::dem {
 
 struct ParticleType {
   std::string name;
+  double density = 0;  // kg/m^3
   double mass = 0;
   Vec3 inertia = Vec3::Zero();     // principal moments, body frame (kg m^2)
   std::vector<SubSphere> spheres;  // body frame

@@ -375,12 +375,12 @@ double DemSystem::steps_per_contact(double speed) const {
 }
 
 // Rayleigh time T_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766) of the smallest sub-sphere.
-double DemSystem::steps_per_rayleigh_time(const std::vector<double>& densities) const {
+double DemSystem::steps_per_rayleigh_time() const {
   double shortest = 1e300;
   for (std::size_t k = 0; k < types_.size(); ++k) {
     const Material& m = materials_[types_[k].material];
     shortest = std::min(shortest, pi * types_[k].smallest_radius *
-                                      std::sqrt(densities[k] / m.shear_modulus()) /
+                                      std::sqrt(types_[k].density / m.shear_modulus()) /
                                       (0.1631 * m.poisson_ratio + 0.8766));
   }
   return shortest / settings_.time_step;

@@ -81,7 +81,7 @@ class DemSystem {
   // Steps that resolve the shortest contact of any type pair (and type-wall pair) at impact speed
   // `speed`, and the Rayleigh time of the smallest sub-sphere: the time-step check's figures.
   double steps_per_contact(double speed) const;
-  double steps_per_rayleigh_time(const std::vector<double>& densities) const;
+  double steps_per_rayleigh_time() const;
 
  private:
   void update_sub_spheres();

@@ -1,6 +1,7 @@
 #pragma once
-// Normal contact force laws, one class each, chosen by name. Coefficients that depend on the pair
-// (stiffness, damping) are derived once per pair and sub-sphere radius class, not per contact.
+// Normal contact force laws, one class each, chosen by name. What depends on the materials alone
+// (the Walton-Braun stiffness ratio, the damping constant alpha(e)) is derived once per pair by
+// prepare(); coefficients() then only scales it by the contact's radius and mass.
 #include <memory>
 #include <string>
 #include <vector>

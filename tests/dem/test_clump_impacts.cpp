@@ -6,17 +6,11 @@
 #include <random>
 
 #include "core/shapes/primitives.hpp"
+#include "dem/placement.hpp"
 #include "dem/system.hpp"
 
 namespace shapeflow::dem {
 namespace {
-
-Quat random_rotation(std::mt19937_64& random) {  // Shoemake 1992
-  std::uniform_real_distribution<double> u(0, 1);
-  const double u1 = u(random), u2 = 2 * pi * u(random), u3 = 2 * pi * u(random);
-  return Quat(std::sqrt(u1) * std::cos(u3), std::sqrt(1 - u1) * std::sin(u2),
-              std::sqrt(1 - u1) * std::cos(u2), std::sqrt(u1) * std::sin(u3));
-}
 
 TEST(ClumpImpacts, NoDropGainsEnergy) {
   const Material m{
@@ -26,7 +20,7 @@ TEST(ClumpImpacts, NoDropGainsEnergy) {
   double e_min = 1e300, e_max = 0, e_mean = 0;
   const double speed = 0.5;
   for (int drop = 0; drop < 100; ++drop) {
-    const Quat q = random_rotation(random);
+    const Quat q = random_orientation(random);
     double lowest = 1e300;
     for (const auto& s : type.spheres) lowest = std::min(lowest, (q * s.centre).z() - s.radius);
     DemSettings settings;
