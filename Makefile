@@ -51,6 +51,7 @@ demo: build
 	bash studies/shapes/run.sh $(BUILD) $(PYTHON)
 	$(BUILD)/bin/shapeflow dem studies/dem/bed_spheres.toml -o $(BUILD)/studies/dem/bed
 	$(PYTHON) studies/dem/plot_energies.py $(BUILD)/studies/dem/bed
+	bash studies/dem/run_hopper.sh $(BUILD) $(PYTHON) short
 
 format: deps
 	clang-format -i $(SOURCES)

@@ -134,6 +134,20 @@ void declare_dem_keys(Schema& s, const CaseFile& file) {
         .by_default(zero3())
         .describe("prescribed velocity");
     s.string(p + "material").describe("name of a [materials.NAME] block");
+    s.real_list(p + "extent")
+        .with_unit("m")
+        .by_default(std::vector<double>{})
+        .describe(
+            "side lengths [along edge, across] of a rectangle centred on point (default: "
+            "an infinite plane)");
+    s.real_list(p + "edge")
+        .by_default(std::vector<double>{})
+        .describe("direction of the rectangle's first side (projected into the plane)");
+    s.real(p + "remove_at")
+        .with_unit("s")
+        .at_least(0)
+        .by_default(0.0)
+        .describe("time at which the wall is taken away, e.g. a hopper's shutter (0: never)");
   }
 }
 
@@ -189,8 +203,24 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
     const std::string p = "walls." + w + ".";
     const Vec3 normal = c.vec3(p + "normal");
     if (normal.norm() == 0) c.fail(p + "normal", "must not be zero");
-    walls.push_back({w, c.vec3(p + "point"), normal.normalized(), c.vec3(p + "velocity"),
-                     material_index(p + "material")});
+    const auto extent = c.real_list(p + "extent");
+    Wall wall{w, c.vec3(p + "point"), normal.normalized(), c.vec3(p + "velocity"),
+              material_index(p + "material")};
+    if (!extent.empty()) {
+      if (extent.size() != 2 || !(extent[0] > 0) || !(extent[1] > 0))
+        c.fail(p + "extent", "expected two positive side lengths");
+      if (c.real_list(p + "edge").empty())
+        c.fail(p + "edge", "a rectangle needs the direction of its first side");
+      const Vec3 edge = c.vec3(p + "edge");
+      const Vec3 in_plane = edge - edge.dot(wall.normal) * wall.normal;
+      if (in_plane.norm() < 1e-9 * edge.norm() || edge.norm() == 0)
+        c.fail(p + "edge", "must not be zero or along the normal");
+      const Vec3 velocity = wall.velocity;
+      wall = make_rectangle(w, wall.point, wall.normal, edge, extent[0], extent[1], wall.material);
+      wall.velocity = velocity;
+    }
+    if (c.real(p + "remove_at") > 0) wall.removed_at = c.real(p + "remove_at");
+    walls.push_back(wall);
   }
 
   DemSettings settings;

@@ -136,9 +136,11 @@ void DemSystem::contact(int a, int b, ContactHistory& history) {
 
 void DemSystem::wall_contact(int a, const Wall& wall, ContactHistory& history,
                              std::uint8_t& active) {
-  const double distance = wall.distance(subs_.centre[a]);
+  double distance;
+  Vec3 n;
   const double r = subs_.radius[a];
-  const double overlap = r - distance;
+  const bool facing = wall.nearest(subs_.centre[a], distance, n);
+  const double overlap = facing ? r - distance : 0;
   if (overlap <= 0) {
     if (active) {  // the contact has ended: its history goes
       history = ContactHistory{};
@@ -154,7 +156,6 @@ void DemSystem::wall_contact(int a, const Wall& wall, ContactHistory& history,
                     "radius at ({:.4g}, {:.4g}, {:.4g}); it is passing through the wall",
                     steps_, time_, particles.id[i], wall.name, overlap / r, subs_.centre[a].x(),
                     subs_.centre[a].y(), subs_.centre[a].z()));
-  const Vec3& n = wall.normal;
   const Vec3 arm = subs_.arm[a] - (r - 0.5 * overlap) * n;
   const Vec3 v_rel = particles.velocity[i] + omega_world_[i].cross(arm) - wall.velocity;
   const double rate = -v_rel.dot(n);
@@ -247,6 +248,14 @@ void DemSystem::compute_forces() {
   // Wall by wall, a tight pass over the sub-spheres finds the few that touch it (or just left it).
   const std::size_t nw = walls_.size();
   for (std::size_t w = 0; w < nw; ++w) {
+    if (!walls_[w].present(time_)) {
+      for (std::size_t a = 0; a < subs_.size(); ++a)
+        if (wall_active_[a * nw + w]) {
+          wall_history_[a * nw + w] = ContactHistory{};
+          wall_active_[a * nw + w] = 0;
+        }
+      continue;
+    }
     const Vec3 point = walls_[w].point, normal = walls_[w].normal;
     for (std::size_t a = 0; a < subs_.size(); ++a)
       if ((subs_.centre[a] - point).dot(normal) < subs_.radius[a] || wall_active_[a * nw + w])

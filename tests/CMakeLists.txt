@@ -26,8 +26,10 @@ function(shapeflow_test name)
   if(T_RANKS)
     add_test(NAME ${name}_np${T_RANKS}
              COMMAND ${SHAPEFLOW_MPIEXEC} -n ${T_RANKS} $<TARGET_FILE:${name}>)
+    # CI runs as root in a container; Open MPI refuses that unless told (also for plain ctest).
     set_tests_properties(${name}_np${T_RANKS} PROPERTIES LABELS "${T_LABELS};mpi"
-                         PROCESSORS ${T_RANKS} TIMEOUT ${T_TIMEOUT})
+                         PROCESSORS ${T_RANKS} TIMEOUT ${T_TIMEOUT}
+                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   else()
     gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
                          DISCOVERY_TIMEOUT 60)

@@ -1,8 +1,11 @@
 // A multi-sphere spheroid (aspect ratio 2.5, 8 spheres) dropped on a plane at 100 random
 // orientations: with several sub-sphere contacts the restitution depends on the orientation, but
-// no drop may gain energy.
+// no drop may gain energy. With SHAPEFLOW_CLUMP_DROPS_CSV set, the drops are written to that file
+// for studies/dem/plot_clump_drops.py (the figure of docs/dem.md).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <random>
 
 #include "core/shapes/primitives.hpp"
@@ -19,6 +22,11 @@ TEST(ClumpImpacts, NoDropGainsEnergy) {
   std::mt19937_64 random(2026);
   double e_min = 1e300, e_max = 0, e_mean = 0;
   const double speed = 0.5;
+  std::ofstream csv;
+  if (const char* path = std::getenv("SHAPEFLOW_CLUMP_DROPS_CSV")) {
+    csv.open(path);
+    csv << "drop,tilt_deg,restitution,spin,energy_ratio\n";
+  }
   for (int drop = 0; drop < 100; ++drop) {
     const Quat q = random_orientation(random);
     double lowest = 1e300;
@@ -44,6 +52,13 @@ TEST(ClumpImpacts, NoDropGainsEnergy) {
     const Energies after = system.energies();
     EXPECT_LE(after.translational + after.rotational, before * (1 + 1e-6)) << "drop " << drop;
     const double e = system.particles.velocity[0].z() / speed;
+    if (csv.is_open()) {
+      // Tilt of the symmetry axis from the vertical; spin as omega d_eq / (2 v_impact).
+      const double tilt = std::acos(std::abs((q * Vec3::UnitZ()).z())) * 180 / pi;
+      const double spin = system.omega_world(0).norm() * 4e-3 / (2 * speed);
+      csv << drop << ',' << tilt << ',' << e << ',' << spin << ','
+          << (after.translational + after.rotational) / before << '\n';
+    }
     e_min = std::min(e_min, e);
     e_max = std::max(e_max, e);
     e_mean += e / 100;
