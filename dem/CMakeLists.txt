@@ -7,7 +7,6 @@ add_library(shapeflow_dem
   contact/normal_model.cpp
   contact/normal_walton_braun.cpp
   contact/normal_hertz_damped.cpp
-  contact/tangential_mindlin.cpp
   particle_type.cpp
   wall.cpp
   neighbour_list.cpp

@@ -20,6 +20,8 @@ ParticleType make_particle_type(const std::string& name, const Shape& shape, int
   if (off_diagonal > 1e-9 * inertia.norm())
     throw Error("particle type " + name + ": the shape's axes are not principal axes");
   t.inertia = inertia.diagonal();
+  t.inverse_mass = 1.0 / t.mass;
+  t.inverse_inertia = t.inertia.cwiseInverse();
   t.is_sphere = shape.kind() == "sphere";
   t.spheres = t.is_sphere ? std::vector<SubSphere>{{Vec3::Zero(), 0.5 * m.d_eq()}}
                           : fill_with_spheres(shape, spheres);

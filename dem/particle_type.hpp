@@ -13,7 +13,9 @@ struct ParticleType {
   std::string name;
   double density = 0;  // kg/m^3
   double mass = 0;
-  Vec3 inertia = Vec3::Zero();     // principal moments, body frame (kg m^2)
+  Vec3 inertia = Vec3::Zero();  // principal moments, body frame (kg m^2)
+  double inverse_mass = 0;      // the integrator multiplies: no division per particle
+  Vec3 inverse_inertia = Vec3::Zero();
   std::vector<SubSphere> spheres;  // body frame
   double bounding_radius = 0;      // of the spheres about the centre of mass
   double smallest_radius = 0;

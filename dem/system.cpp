@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "dem/contact/normal_laws.hpp"
 #include "dem/contact/tangential_mindlin.hpp"
 
 namespace shapeflow::dem {
@@ -28,7 +29,8 @@ DemSystem::DemSystem(std::vector<ParticleType> types, std::vector<Material> mate
       normal_(std::move(normal)),
       rotation_(std::move(rotation)),
       settings_(settings),
-      neighbours_(domain, settings.skin > 0 ? settings.skin : default_skin(types_)) {
+      neighbours_(domain, settings.skin > 0 ? settings.skin : default_skin(types_)),
+      any_periodic_(domain.periodic[0] || domain.periodic[1] || domain.periodic[2]) {
   // Derived pair coefficients, once (LAMMPS' mix_coeffs).
   for (const auto& a : materials_)
     for (const auto& b : materials_) {
@@ -55,28 +57,41 @@ void DemSystem::initialise() {
   }
 }
 
+// The sub-spheres' radii, owners and keys change only when particles are added or reordered;
+// their centres every step.
 void DemSystem::update_sub_spheres() {
   std::size_t count = 0;
   for (std::size_t p = 0; p < particles.size(); ++p)
     count += types_[particles.type[p]].spheres.size();
-  if (subs_.size() != count) {
+  const bool reordered = subs_.size() != count || subs_order_ != sort_count_;
+  if (reordered) {
     subs_.centre.resize(count);
-    subs_.arm.resize(count);
+    subs_.arm.assign(count, Vec3::Zero());
     subs_.radius.resize(count);
     subs_.owner.resize(count);
     subs_.key.resize(count);
+    std::size_t a = 0;
+    for (std::size_t p = 0; p < particles.size(); ++p) {
+      const auto& t = types_[particles.type[p]];
+      for (std::size_t k = 0; k < t.spheres.size(); ++k, ++a) {
+        subs_.radius[a] = t.spheres[k].radius;
+        subs_.owner[a] = int(p);
+        subs_.key[a] = particles.id[p] * 1024 + std::int64_t(k);
+      }
+    }
+    subs_order_ = sort_count_;
   }
   std::size_t a = 0;
   for (std::size_t p = 0; p < particles.size(); ++p) {
     const auto& t = types_[particles.type[p]];
+    if (t.is_sphere) {  // one sphere at the centre of mass: its arm stays zero
+      subs_.centre[a++] = particles.position[p];
+      continue;
+    }
     for (std::size_t k = 0; k < t.spheres.size(); ++k, ++a) {
-      const Vec3 arm =
-          t.is_sphere ? Vec3::Zero() : Vec3(particles.orientation[p] * t.spheres[k].centre);
+      const Vec3 arm = particles.orientation[p] * t.spheres[k].centre;
       subs_.centre[a] = particles.position[p] + arm;
       subs_.arm[a] = arm;
-      subs_.radius[a] = t.spheres[k].radius;
-      subs_.owner[a] = int(p);
-      subs_.key[a] = particles.id[p] * 1024 + std::int64_t(k);
     }
   }
   if (wall_history_.size() != subs_.size() * walls_.size())
@@ -93,16 +108,19 @@ void DemSystem::apply(int p, const Vec3& force, const Vec3& arm) {
   particles.torque[p] += arm.cross(force);  // paper eq 9
 }
 
-// Sub-spheres a (of particle i) and b (of particle j).
-void DemSystem::contact(int a, int b, ContactHistory& history) {
-  const Vec3 d = domain_.minimum_image(subs_.centre[a] - subs_.centre[b]);
-  const double distance = d.norm();
+// Sub-spheres a (of particle i) and b (of particle j), with the normal law compiled in.
+template <class Law>
+void DemSystem::contact(const Law& law, int a, int b, ContactHistory& history) {
+  const Vec3 d = any_periodic_ ? domain_.minimum_image(subs_.centre[a] - subs_.centre[b])
+                               : Vec3(subs_.centre[a] - subs_.centre[b]);
   const double ra = subs_.radius[a], rb = subs_.radius[b];
-  const double overlap = ra + rb - distance;
-  if (overlap <= 0) {
+  const double distance2 = d.squaredNorm();
+  if (distance2 >= (ra + rb) * (ra + rb)) {  // most listed pairs are apart: no root for them
     if (history.max_overlap != 0) history = ContactHistory{};  // the contact has ended
     return;
   }
+  const double distance = std::sqrt(distance2);
+  const double overlap = ra + rb - distance;
   const int i = subs_.owner[a], j = subs_.owner[b];
   if (overlap > settings_.max_overlap_fraction * std::min(ra, rb))
     throw Error(fmt::format(
@@ -116,17 +134,19 @@ void DemSystem::contact(int a, int b, ContactHistory& history) {
   const Vec3 arm_j = subs_.arm[b] + (rb - 0.5 * overlap) * n;
   const Vec3 v_rel = particles.velocity[i] + omega_world_[i].cross(arm_i) - particles.velocity[j] -
                      omega_world_[j].cross(arm_j);
-  const double rate = -v_rel.dot(n);
-  const auto& ti = types_[particles.type[i]];
-  const auto& tj = types_[particles.type[j]];
-  const PairProperties& pp = pair(ti.material, tj.material);
-  const double radius = effective(ra, rb), mass = effective(ti.mass, tj.mass);
-  const NormalCoefficients c = normal_->coefficients(pp, radius, mass);
-  const double fn = normal_->force(c, overlap, rate, history);
+  const int ti = particles.type[i], tj = particles.type[j];
+  const PairProperties& pp = pair(types_[ti].material, types_[tj].material);
+  ContactState s;
+  s.overlap = overlap;
+  s.overlap_rate = -v_rel.dot(n);
+  s.effective_radius = effective(ra, rb);
+  if constexpr (Law::uses_mass) s.effective_mass = effective(types_[ti].mass, types_[tj].mass);
+  s.root_radius_overlap = std::sqrt(s.effective_radius * overlap);
+  const double fn = law.force(pp, s, history);
   history.max_overlap = std::max(history.max_overlap, overlap);
   const Vec3 ft =
-      mindlin_tangential_force(mindlin_stiffness(pp.effective_shear, radius, overlap), pp.friction,
-                               n, v_rel + rate * n, fn, settings_.time_step, history);
+      mindlin_tangential_force(mindlin_stiffness(pp.effective_shear, s), pp.friction, n,
+                               v_rel + s.overlap_rate * n, fn, settings_.time_step, history);
   const Vec3 f = fn * n + ft;
   apply(i, f, arm_i);
   apply(j, -f, arm_j);
@@ -134,7 +154,8 @@ void DemSystem::contact(int a, int b, ContactHistory& history) {
   ++contacts_;
 }
 
-void DemSystem::wall_contact(int a, const Wall& wall, ContactHistory& history,
+template <class Law>
+void DemSystem::wall_contact(const Law& law, int a, const Wall& wall, ContactHistory& history,
                              std::uint8_t& active) {
   double distance;
   Vec3 n;
@@ -158,15 +179,19 @@ void DemSystem::wall_contact(int a, const Wall& wall, ContactHistory& history,
                     subs_.centre[a].y(), subs_.centre[a].z()));
   const Vec3 arm = subs_.arm[a] - (r - 0.5 * overlap) * n;
   const Vec3 v_rel = particles.velocity[i] + omega_world_[i].cross(arm) - wall.velocity;
-  const double rate = -v_rel.dot(n);
   const auto& t = types_[particles.type[i]];
   const PairProperties& pp = pair(t.material, wall.material);
-  const NormalCoefficients c = normal_->coefficients(pp, r, t.mass);
-  const double fn = normal_->force(c, overlap, rate, history);
+  ContactState s;  // a wall is a sphere of infinite radius and mass: R* = r, m* = m
+  s.overlap = overlap;
+  s.overlap_rate = -v_rel.dot(n);
+  s.effective_radius = r;
+  s.effective_mass = t.mass;
+  s.root_radius_overlap = std::sqrt(r * overlap);
+  const double fn = law.force(pp, s, history);
   history.max_overlap = std::max(history.max_overlap, overlap);
   const Vec3 ft =
-      mindlin_tangential_force(mindlin_stiffness(pp.effective_shear, r, overlap), pp.friction, n,
-                               v_rel + rate * n, fn, settings_.time_step, history);
+      mindlin_tangential_force(mindlin_stiffness(pp.effective_shear, s), pp.friction, n,
+                               v_rel + s.overlap_rate * n, fn, settings_.time_step, history);
   apply(i, fn * n + ft, arm);
   elastic_ += 0.4 * fn * overlap;
   ++contacts_;
@@ -226,6 +251,7 @@ void DemSystem::sort_particles() {
   permute(particles.torque);
   permute(particles.external_force);
   permute(particles.external_torque);
+  ++sort_count_;
 }
 
 void DemSystem::compute_forces() {
@@ -244,23 +270,26 @@ void DemSystem::compute_forces() {
   }
   elastic_ = 0;
   contacts_ = 0;
-  for (auto& pair : neighbours_.pairs()) contact(pair.a, pair.b, pair.history);
-  // Wall by wall, a tight pass over the sub-spheres finds the few that touch it (or just left it).
-  const std::size_t nw = walls_.size();
-  for (std::size_t w = 0; w < nw; ++w) {
-    if (!walls_[w].present(time_)) {
+  with_normal_law(*normal_, [&](const auto& law) {
+    for (auto& pair : neighbours_.pairs()) contact(law, pair.a, pair.b, pair.history);
+    // Wall by wall, a tight pass over the sub-spheres finds the few that touch it (or just
+    // left it).
+    const std::size_t nw = walls_.size();
+    for (std::size_t w = 0; w < nw; ++w) {
+      if (!walls_[w].present(time_)) {
+        for (std::size_t a = 0; a < subs_.size(); ++a)
+          if (wall_active_[a * nw + w]) {
+            wall_history_[a * nw + w] = ContactHistory{};
+            wall_active_[a * nw + w] = 0;
+          }
+        continue;
+      }
+      const Vec3 point = walls_[w].point, normal = walls_[w].normal;
       for (std::size_t a = 0; a < subs_.size(); ++a)
-        if (wall_active_[a * nw + w]) {
-          wall_history_[a * nw + w] = ContactHistory{};
-          wall_active_[a * nw + w] = 0;
-        }
-      continue;
+        if ((subs_.centre[a] - point).dot(normal) < subs_.radius[a] || wall_active_[a * nw + w])
+          wall_contact(law, int(a), walls_[w], wall_history_[a * nw + w], wall_active_[a * nw + w]);
     }
-    const Vec3 point = walls_[w].point, normal = walls_[w].normal;
-    for (std::size_t a = 0; a < subs_.size(); ++a)
-      if ((subs_.centre[a] - point).dot(normal) < subs_.radius[a] || wall_active_[a * nw + w])
-        wall_contact(int(a), walls_[w], wall_history_[a * nw + w], wall_active_[a * nw + w]);
-  }
+  });
 }
 
 void DemSystem::integrate() {
@@ -268,11 +297,12 @@ void DemSystem::integrate() {
   for (std::size_t p = 0; p < particles.size(); ++p) {
     const auto& t = types_[particles.type[p]];
     // Newton's law (paper eqs 1, 2, 8), symplectic Euler.
-    particles.velocity[p] += dt / t.mass * particles.force[p];
-    particles.position[p] = domain_.wrap(particles.position[p] + dt * particles.velocity[p]);
+    particles.velocity[p] += (dt * t.inverse_mass) * particles.force[p];
+    particles.position[p] += dt * particles.velocity[p];
+    if (any_periodic_) particles.position[p] = domain_.wrap(particles.position[p]);
     if (t.is_sphere) {
       // Isotropic inertia: the body frame stays the world frame and Euler's equations are linear.
-      particles.omega_body[p] += dt * particles.torque[p].cwiseQuotient(t.inertia);
+      particles.omega_body[p] += dt * particles.torque[p].cwiseProduct(t.inverse_inertia);
     } else {
       RotationState s{particles.orientation[p], particles.omega_body[p]};
       rotation_->advance(s, t.inertia, particles.torque[p], dt);
@@ -317,6 +347,7 @@ void DemSystem::restore(const State& s) {
     walls_[w].point = s.wall_points[w];
   wall_history_ = s.wall_history;
   wall_active_.clear();  // rebuilt from the histories at the next step
+  subs_order_ = -1;      // the particles were replaced: owners and keys are refreshed
   neighbours_.restore(s.pair_history);
 }
 

@@ -88,8 +88,11 @@ class DemSystem {
   void sort_particles();
   void compute_forces();
   void integrate();
-  void contact(int a, int b, ContactHistory& history);
-  void wall_contact(int a, const Wall& wall, ContactHistory& history, std::uint8_t& active);
+  template <class Law>
+  void contact(const Law& law, int a, int b, ContactHistory& history);
+  template <class Law>
+  void wall_contact(const Law& law, int a, const Wall& wall, ContactHistory& history,
+                    std::uint8_t& active);
   void apply(int p, const Vec3& force, const Vec3& arm);
 
   std::vector<ParticleType> types_;
@@ -105,6 +108,9 @@ class DemSystem {
   std::vector<ContactHistory> wall_history_;  // [sub-sphere * walls + wall]
   std::vector<std::uint8_t> wall_active_;     // the same, 1 byte each: most walls are far
   std::vector<Vec3> omega_world_;
+  bool any_periodic_ = false;
+  long sort_count_ = 0;   // reorderings of the particles so far
+  long subs_order_ = -1;  // the reordering the sub-spheres' owners and keys are for
   double elastic_ = 0;
   double time_ = 0;
   long steps_ = 0;

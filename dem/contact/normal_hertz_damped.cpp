@@ -62,12 +62,6 @@ NormalCoefficients NormalHertzDamped::coefficients(const PairProperties& pair,
   return c;
 }
 
-double NormalHertzDamped::force(const NormalCoefficients& c, double overlap, double overlap_rate,
-                                ContactHistory&) const {
-  const double root = std::sqrt(overlap);
-  return std::max(c.stiffness * overlap * root + c.damping * std::sqrt(root) * overlap_rate, 0.0);
-}
-
 double NormalHertzDamped::contact_duration(const NormalCoefficients& c, double mass,
                                            double restitution, double speed) const {
   const double delta_star = std::pow(mass * speed * speed / c.stiffness, 0.4);

@@ -1,4 +1,7 @@
 #pragma once
+#include <algorithm>
+#include <cmath>
+
 #include "dem/contact/normal_model.hpp"
 
 namespace shapeflow::dem {
@@ -16,8 +19,6 @@ class NormalHertzDamped final : public NormalModel {
   void prepare(PairProperties& pair) const override;
   NormalCoefficients coefficients(const PairProperties& pair, double effective_radius,
                                   double effective_mass) const override;
-  double force(const NormalCoefficients& c, double overlap, double overlap_rate,
-               ContactHistory& history) const override;
   double contact_duration(const NormalCoefficients& c, double effective_mass, double restitution,
                           double speed) const override;
 
@@ -27,6 +28,16 @@ class NormalHertzDamped final : public NormalModel {
   };
   static Impact dimensionless_impact(double alpha);
   static double damping_for(double restitution);  // alpha(e)
+
+  static constexpr bool uses_mass = true;
+  // The repulsive force (>= 0) of one contact; pair.model_parameter = alpha(e), and
+  // c delta^(1/4) = alpha sqrt(m* K_n) delta^(1/4) = alpha sqrt(4/3 E* m* sqrt(R* delta)).
+  double force(const PairProperties& pair, const ContactState& s, ContactHistory&) const {
+    const double damping =
+        pair.model_parameter *
+        std::sqrt(4.0 / 3.0 * pair.effective_youngs * s.effective_mass * s.root_radius_overlap);
+    return std::max(hertz_force(pair.effective_youngs, s) + damping * s.overlap_rate, 0.0);
+  }
 };
 
 }  // namespace shapeflow::dem

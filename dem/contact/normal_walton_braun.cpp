@@ -18,18 +18,6 @@ NormalCoefficients NormalWaltonBraun::coefficients(const PairProperties& pair,
   return c;
 }
 
-double NormalWaltonBraun::force(const NormalCoefficients& c, double overlap, double,
-                                ContactHistory& history) const {
-  if (overlap >= history.max_overlap) {
-    history.max_overlap = overlap;
-    return c.stiffness * overlap * std::sqrt(overlap);
-  }
-  // delta_0 = delta_max (1 - (K_l/K_u)^(2/3)) = delta_max (1 - e^2).
-  const double plastic = history.max_overlap * c.plastic_fraction;
-  const double elastic = overlap - plastic;
-  return elastic > 0 ? c.unloading_stiffness * elastic * std::sqrt(elastic) : 0.0;
-}
-
 // Half a Hertz impact on the loading branch at the impact speed v, half on the unloading branch
 // (stiffness K_u) at the rebound speed e v.
 double NormalWaltonBraun::contact_duration(const NormalCoefficients& c, double mass,

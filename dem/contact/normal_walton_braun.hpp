@@ -1,4 +1,6 @@
 #pragma once
+#include <cmath>
+
 #include "dem/contact/normal_model.hpp"
 
 namespace shapeflow::dem {
@@ -16,10 +18,23 @@ class NormalWaltonBraun final : public NormalModel {
   void prepare(PairProperties& pair) const override;
   NormalCoefficients coefficients(const PairProperties& pair, double effective_radius,
                                   double effective_mass) const override;
-  double force(const NormalCoefficients& c, double overlap, double overlap_rate,
-               ContactHistory& history) const override;
   double contact_duration(const NormalCoefficients& c, double effective_mass, double restitution,
                           double speed) const override;
+
+  static constexpr bool uses_mass = false;
+  // The repulsive force (>= 0) of one contact; pair.model_parameter = K_u / K_l.
+  double force(const PairProperties& pair, const ContactState& s, ContactHistory& history) const {
+    if (s.overlap >= history.max_overlap) {
+      history.max_overlap = s.overlap;
+      return hertz_force(pair.effective_youngs, s);
+    }
+    // delta_0 = delta_max (1 - (K_l/K_u)^(2/3)) = delta_max (1 - e^2).
+    const double elastic =
+        s.overlap - history.max_overlap * (1.0 - pair.restitution * pair.restitution);
+    if (elastic <= 0) return 0.0;
+    return pair.model_parameter * 4.0 / 3.0 * pair.effective_youngs * elastic *
+           std::sqrt(s.effective_radius * elastic);
+  }
 };
 
 }  // namespace shapeflow::dem

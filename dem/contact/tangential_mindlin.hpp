@@ -5,6 +5,8 @@
 // K_t times this step's tangential displacement is subtracted, and the result is capped at
 // mu |F_n|. (Storing the displacement and multiplying by the current K_t would create force
 // without tangential motion.)
+#include <cmath>
+
 #include "core/math.hpp"
 #include "dem/contact/normal_model.hpp"
 
@@ -13,12 +15,32 @@ namespace shapeflow::dem {
 inline double mindlin_stiffness(double effective_shear, double effective_radius, double overlap) {
   return 8.0 * effective_shear * std::sqrt(effective_radius * overlap);
 }
+inline double mindlin_stiffness(double effective_shear, const ContactState& s) {
+  return 8.0 * effective_shear * s.root_radius_overlap;
+}
 
 // Updates history.tangential_force and returns it: the tangential force on body i, for the unit
 // normal n (from j to i), the tangential relative velocity v_t of i against j at the contact, the
-// normal force magnitude and the time step.
-Vec3 mindlin_tangential_force(double stiffness, double friction, const Vec3& normal,
-                              const Vec3& tangential_velocity, double normal_force, double dt,
-                              ContactHistory& history);
+// normal force magnitude and the time step. Inline: it runs once per contact per step.
+inline Vec3 mindlin_tangential_force(double stiffness, double friction, const Vec3& normal,
+                                     const Vec3& tangential_velocity, double normal_force,
+                                     double dt, ContactHistory& history) {
+  Vec3 force(history.tangential_force[0], history.tangential_force[1], history.tangential_force[2]);
+  // Into the current contact plane, keeping the length (squared norms: one root instead of two).
+  const double length2 = force.squaredNorm();
+  if (length2 > 0) {
+    force -= force.dot(normal) * normal;
+    const double projected2 = force.squaredNorm();
+    if (projected2 > 0) force *= std::sqrt(length2 / projected2);
+  }
+  force -= stiffness * dt * tangential_velocity;
+  const double cap = friction * normal_force;
+  const double magnitude2 = force.squaredNorm();
+  if (magnitude2 > cap * cap) force *= cap / std::sqrt(magnitude2);  // gross sliding
+  history.tangential_force[0] = force.x();
+  history.tangential_force[1] = force.y();
+  history.tangential_force[2] = force.z();
+  return force;
+}
 
 }  // namespace shapeflow::dem

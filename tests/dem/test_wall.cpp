@@ -12,7 +12,9 @@ namespace shapeflow::dem {
 namespace {
 
 // A 2 x 1 plate in z = 0 facing up.
-Wall plate() { return make_rectangle("plate", Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX(), 2, 1, 0); }
+Wall plate() {
+  return make_rectangle("plate", Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX(), 2, 1, 0);
+}
 
 TEST(Wall, NearestPointOverTheFaceIsThePlane) {
   double gap;
