@@ -58,20 +58,20 @@ void DemSystem::initialise() {
 }
 
 // The sub-spheres' radii, owners and keys change only when particles are added or reordered;
-// their centres every step.
-void DemSystem::update_sub_spheres() {
-  std::size_t count = 0;
-  for (std::size_t p = 0; p < particles.size(); ++p)
-    count += types_[particles.type[p]].spheres.size();
-  const bool reordered = subs_.size() != count || subs_order_ != sort_count_;
-  if (reordered) {
+// their centres every step. The same pass over the particles starts their forces (gravity and
+// the external force) and torques and the world-frame angular velocity the contacts use.
+void DemSystem::refresh_particles() {
+  const std::size_t n = particles.size();
+  if (subs_particles_ != n || subs_order_ != sort_count_) {
+    std::size_t count = 0;
+    for (std::size_t p = 0; p < n; ++p) count += types_[particles.type[p]].spheres.size();
     subs_.centre.resize(count);
     subs_.arm.assign(count, Vec3::Zero());
     subs_.radius.resize(count);
     subs_.owner.resize(count);
     subs_.key.resize(count);
     std::size_t a = 0;
-    for (std::size_t p = 0; p < particles.size(); ++p) {
+    for (std::size_t p = 0; p < n; ++p) {
       const auto& t = types_[particles.type[p]];
       for (std::size_t k = 0; k < t.spheres.size(); ++k, ++a) {
         subs_.radius[a] = t.spheres[k].radius;
@@ -80,14 +80,20 @@ void DemSystem::update_sub_spheres() {
       }
     }
     subs_order_ = sort_count_;
+    subs_particles_ = n;
   }
+  omega_world_.resize(n);
   std::size_t a = 0;
-  for (std::size_t p = 0; p < particles.size(); ++p) {
+  for (std::size_t p = 0; p < n; ++p) {
     const auto& t = types_[particles.type[p]];
+    particles.force[p] = t.mass * settings_.gravity + particles.external_force[p];
+    particles.torque[p] = particles.external_torque[p];
     if (t.is_sphere) {  // one sphere at the centre of mass: its arm stays zero
+      omega_world_[p] = particles.omega_body[p];
       subs_.centre[a++] = particles.position[p];
       continue;
     }
+    omega_world_[p] = particles.orientation[p] * particles.omega_body[p];
     for (std::size_t k = 0; k < t.spheres.size(); ++k, ++a) {
       const Vec3 arm = particles.orientation[p] * t.spheres[k].centre;
       subs_.centre[a] = particles.position[p] + arm;
@@ -255,41 +261,61 @@ void DemSystem::sort_particles() {
 }
 
 void DemSystem::compute_forces() {
-  update_sub_spheres();
-  if (neighbours_.needs_rebuild(subs_)) {
+  refresh_particles();
+  if (neighbours_.needs_rebuild(subs_) || walls_moved()) {
     sort_particles();
-    update_sub_spheres();
+    refresh_particles();
     neighbours_.rebuild(subs_);
-  }
-  omega_world_.resize(particles.size());
-  for (std::size_t p = 0; p < particles.size(); ++p) {
-    const auto& t = types_[particles.type[p]];
-    particles.force[p] = t.mass * settings_.gravity + particles.external_force[p];
-    particles.torque[p] = particles.external_torque[p];
-    omega_world_[p] = omega_world(p);
+    rebuild_wall_list();
   }
   elastic_ = 0;
   contacts_ = 0;
   with_normal_law(*normal_, [&](const auto& law) {
     for (auto& pair : neighbours_.pairs()) contact(law, pair.a, pair.b, pair.history);
-    // Wall by wall, a tight pass over the sub-spheres finds the few that touch it (or just
-    // left it).
-    const std::size_t nw = walls_.size();
-    for (std::size_t w = 0; w < nw; ++w) {
-      if (!walls_[w].present(time_)) {
-        for (std::size_t a = 0; a < subs_.size(); ++a)
-          if (wall_active_[a * nw + w]) {
-            wall_history_[a * nw + w] = ContactHistory{};
-            wall_active_[a * nw + w] = 0;
-          }
-        continue;
-      }
-      const Vec3 point = walls_[w].point, normal = walls_[w].normal;
-      for (std::size_t a = 0; a < subs_.size(); ++a)
-        if ((subs_.centre[a] - point).dot(normal) < subs_.radius[a] || wall_active_[a * nw + w])
-          wall_contact(law, int(a), walls_[w], wall_history_[a * nw + w], wall_active_[a * nw + w]);
-    }
+    wall_contacts(law);
   });
+}
+
+// A wall that moved more than half the skin since the wall list was built could reach a
+// sub-sphere that is not on it.
+bool DemSystem::walls_moved() const {
+  if (wall_reference_.size() != walls_.size()) return true;
+  const double limit = 0.25 * neighbours_.skin() * neighbours_.skin();
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    if ((walls_[w].point - wall_reference_[w]).squaredNorm() > limit) return true;
+  return false;
+}
+
+// With the neighbour list, the sub-spheres within their radius plus the skin of each wall (the
+// plane's signed distance bounds the distance to a plate too): until the next rebuild no other
+// sub-sphere can touch a wall, as neither it nor the wall moves more than half the skin.
+void DemSystem::rebuild_wall_list() {
+  near_wall_.clear();
+  const std::size_t nw = walls_.size();
+  wall_reference_.resize(nw);
+  const double skin = neighbours_.skin();
+  for (std::size_t w = 0; w < nw; ++w) {
+    wall_reference_[w] = walls_[w].point;
+    const Vec3 point = walls_[w].point, normal = walls_[w].normal;
+    for (std::size_t a = 0; a < subs_.size(); ++a)
+      if ((subs_.centre[a] - point).dot(normal) < subs_.radius[a] + skin ||
+          wall_active_[a * nw + w])
+        near_wall_.push_back({int(a), int(w)});
+  }
+}
+
+template <class Law>
+void DemSystem::wall_contacts(const Law& law) {
+  const std::size_t nw = walls_.size();
+  for (const auto& [a, w] : near_wall_) {
+    const std::size_t k = std::size_t(a) * nw + std::size_t(w);
+    if (walls_[w].present(time_)) {
+      wall_contact(law, a, walls_[w], wall_history_[k], wall_active_[k]);
+    } else if (wall_active_[k]) {  // the wall was taken away: its contacts end
+      wall_history_[k] = ContactHistory{};
+      wall_active_[k] = 0;
+    }
+  }
 }
 
 void DemSystem::integrate() {
@@ -347,7 +373,8 @@ void DemSystem::restore(const State& s) {
     walls_[w].point = s.wall_points[w];
   wall_history_ = s.wall_history;
   wall_active_.clear();  // rebuilt from the histories at the next step
-  subs_order_ = -1;      // the particles were replaced: owners and keys are refreshed
+  subs_order_ = -1;  // the particles were replaced: owners and keys are refreshed
+  wall_reference_.clear();
   neighbours_.restore(s.pair_history);
 }
 

@@ -84,12 +84,16 @@ class DemSystem {
   double steps_per_rayleigh_time() const;
 
  private:
-  void update_sub_spheres();
+  void refresh_particles();
   void sort_particles();
   void compute_forces();
   void integrate();
   template <class Law>
   void contact(const Law& law, int a, int b, ContactHistory& history);
+  bool walls_moved() const;
+  void rebuild_wall_list();
+  template <class Law>
+  void wall_contacts(const Law& law);
   template <class Law>
   void wall_contact(const Law& law, int a, const Wall& wall, ContactHistory& history,
                     std::uint8_t& active);
@@ -111,6 +115,12 @@ class DemSystem {
   bool any_periodic_ = false;
   long sort_count_ = 0;   // reorderings of the particles so far
   long subs_order_ = -1;  // the reordering the sub-spheres' owners and keys are for
+  std::size_t subs_particles_ = 0;
+  struct NearWall {
+    int sub, wall;
+  };
+  std::vector<NearWall> near_wall_;  // built with the neighbour list
+  std::vector<Vec3> wall_reference_;  // the walls' points when it was built
   double elastic_ = 0;
   double time_ = 0;
   long steps_ = 0;
