@@ -52,6 +52,8 @@ class NeighbourList {
   void restore(const std::vector<KeyedHistory>& histories);
   void request_rebuild() { reference_.clear(); }
   double skin() const { return skin_; }
+  // The sub-sphere centres at the last build (empty when a rebuild is due).
+  const std::vector<Vec3>& reference() const { return reference_; }
 
  private:
   Domain domain_;

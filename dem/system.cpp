@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "dem/contact/normal_laws.hpp"
@@ -31,6 +32,16 @@ DemSystem::DemSystem(std::vector<ParticleType> types, std::vector<Material> mate
       settings_(settings),
       neighbours_(domain, settings.skin > 0 ? settings.skin : default_skin(types_)),
       any_periodic_(domain.periodic[0] || domain.periodic[1] || domain.periodic[2]) {
+  for (const auto& t : types_) {
+    Vec3 lo, hi;
+    for (int k = 0; k < 3; ++k) {
+      const double inf = std::numeric_limits<double>::infinity();
+      lo(k) = domain.periodic[k] ? -inf : domain.lower(k) - t.bounding_radius;
+      hi(k) = domain.periodic[k] ? inf : domain.upper(k) + t.bounding_radius;
+    }
+    type_lower_limit_.push_back(lo);
+    type_upper_limit_.push_back(hi);
+  }
   // Derived pair coefficients, once (LAMMPS' mix_coeffs).
   for (const auto& a : materials_)
     for (const auto& b : materials_) {
@@ -82,15 +93,30 @@ void DemSystem::refresh_particles() {
     subs_order_ = sort_count_;
     subs_particles_ = n;
   }
-  omega_world_.resize(n);
+  // A sphere's angular velocity is kept in the world frame: with spheres only, the contacts read
+  // it where it is.
+  bool spheres_only = true;
+  for (const auto& t : types_) spheres_only &= t.is_sphere;
+  if (!spheres_only) omega_world_.resize(n);
+  omega_ = spheres_only ? particles.omega_body.data() : omega_world_.data();
+  // The neighbour list's displacement criterion, checked in the same pass.
+  const std::vector<Vec3>& reference = neighbours_.reference();
+  const bool check = reference.size() == subs_.size();
+  double moved2 = check ? 0.0 : std::numeric_limits<double>::infinity();
+  auto displacement2 = [&](std::size_t a, const Vec3& centre) {
+    return any_periodic_ ? domain_.minimum_image(centre - reference[a]).squaredNorm()
+                         : (centre - reference[a]).squaredNorm();
+  };
   std::size_t a = 0;
   for (std::size_t p = 0; p < n; ++p) {
     const auto& t = types_[particles.type[p]];
     particles.force[p] = t.mass * settings_.gravity + particles.external_force[p];
     particles.torque[p] = particles.external_torque[p];
     if (t.is_sphere) {  // one sphere at the centre of mass: its arm stays zero
-      omega_world_[p] = particles.omega_body[p];
-      subs_.centre[a++] = particles.position[p];
+      if (!spheres_only) omega_world_[p] = particles.omega_body[p];
+      subs_.centre[a] = particles.position[p];
+      if (check) moved2 = std::max(moved2, displacement2(a, particles.position[p]));
+      ++a;
       continue;
     }
     omega_world_[p] = particles.orientation[p] * particles.omega_body[p];
@@ -98,8 +124,10 @@ void DemSystem::refresh_particles() {
       const Vec3 arm = particles.orientation[p] * t.spheres[k].centre;
       subs_.centre[a] = particles.position[p] + arm;
       subs_.arm[a] = arm;
+      if (check) moved2 = std::max(moved2, displacement2(a, subs_.centre[a]));
     }
   }
+  largest_displacement2_ = moved2;
   if (wall_history_.size() != subs_.size() * walls_.size())
     wall_history_.assign(subs_.size() * walls_.size(), ContactHistory{});
   if (wall_active_.size() != wall_history_.size()) {
@@ -138,8 +166,8 @@ void DemSystem::contact(const Law& law, int a, int b, ContactHistory& history) {
   const Vec3 n = d / distance;  // from j to i
   const Vec3 arm_i = subs_.arm[a] - (ra - 0.5 * overlap) * n;
   const Vec3 arm_j = subs_.arm[b] + (rb - 0.5 * overlap) * n;
-  const Vec3 v_rel = particles.velocity[i] + omega_world_[i].cross(arm_i) - particles.velocity[j] -
-                     omega_world_[j].cross(arm_j);
+  const Vec3 v_rel = particles.velocity[i] + omega_[i].cross(arm_i) - particles.velocity[j] -
+                     omega_[j].cross(arm_j);
   const int ti = particles.type[i], tj = particles.type[j];
   const PairProperties& pp = pair(types_[ti].material, types_[tj].material);
   ContactState s;
@@ -184,7 +212,7 @@ void DemSystem::wall_contact(const Law& law, int a, const Wall& wall, ContactHis
                     steps_, time_, particles.id[i], wall.name, overlap / r, subs_.centre[a].x(),
                     subs_.centre[a].y(), subs_.centre[a].z()));
   const Vec3 arm = subs_.arm[a] - (r - 0.5 * overlap) * n;
-  const Vec3 v_rel = particles.velocity[i] + omega_world_[i].cross(arm) - wall.velocity;
+  const Vec3 v_rel = particles.velocity[i] + omega_[i].cross(arm) - wall.velocity;
   const auto& t = types_[particles.type[i]];
   const PairProperties& pp = pair(t.material, wall.material);
   ContactState s;  // a wall is a sphere of infinite radius and mass: R* = r, m* = m
@@ -262,7 +290,8 @@ void DemSystem::sort_particles() {
 
 void DemSystem::compute_forces() {
   refresh_particles();
-  if (neighbours_.needs_rebuild(subs_) || walls_moved()) {
+  const double half_skin = 0.5 * neighbours_.skin();
+  if (largest_displacement2_ > half_skin * half_skin || walls_moved()) {
     sort_particles();
     refresh_particles();
     neighbours_.rebuild(subs_);
@@ -320,8 +349,18 @@ void DemSystem::wall_contacts(const Law& law) {
 
 void DemSystem::integrate() {
   const double dt = settings_.time_step;
+  // Inside the box widened by the type's bounding radius (unbounded along periodic directions);
+  // a NaN position fails the test too, and a NaN velocity makes the position NaN.
+  auto inside = [&](const Vec3& x, int type) {
+    const Vec3& lo = type_lower_limit_[type];
+    const Vec3& hi = type_upper_limit_[type];
+    return x.x() >= lo.x() && x.x() <= hi.x() && x.y() >= lo.y() && x.y() <= hi.y() &&
+           x.z() >= lo.z() && x.z() <= hi.z();
+  };
+  bool all_inside = true;
   for (std::size_t p = 0; p < particles.size(); ++p) {
-    const auto& t = types_[particles.type[p]];
+    const int type = particles.type[p];
+    const auto& t = types_[type];
     // Newton's law (paper eqs 1, 2, 8), symplectic Euler.
     particles.velocity[p] += (dt * t.inverse_mass) * particles.force[p];
     particles.position[p] += dt * particles.velocity[p];
@@ -335,20 +374,22 @@ void DemSystem::integrate() {
       particles.orientation[p] = s.orientation;
       particles.omega_body[p] = s.omega_body;
     }
-    const Vec3& x = particles.position[p];
-    if (!x.allFinite() || !particles.velocity[p].allFinite())
-      throw Error(
-          fmt::format("step {} (t = {:.6g} s): particle {} has a non-finite position or "
-                      "velocity",
-                      steps_, time_, particles.id[p]));
-    for (int k = 0; k < 3; ++k)
-      if (!domain_.periodic[k] && (x(k) < domain_.lower(k) - t.bounding_radius ||
-                                   x(k) > domain_.upper(k) + t.bounding_radius))
-        throw Error(
-            fmt::format("step {} (t = {:.6g} s): particle {} left the domain at ({:.4g}, "
-                        "{:.4g}, {:.4g}) through a wall",
-                        steps_, time_, particles.id[p], x.x(), x.y(), x.z()));
+    all_inside &= inside(particles.position[p], type);
   }
+  if (!all_inside)
+    for (std::size_t p = 0; p < particles.size(); ++p) {
+      const Vec3& x = particles.position[p];
+      if (inside(x, particles.type[p])) continue;
+      if (!x.allFinite() || !particles.velocity[p].allFinite())
+        throw Error(
+            fmt::format("step {} (t = {:.6g} s): particle {} has a non-finite position or "
+                        "velocity",
+                        steps_, time_, particles.id[p]));
+      throw Error(
+          fmt::format("step {} (t = {:.6g} s): particle {} left the domain at ({:.4g}, "
+                      "{:.4g}, {:.4g}) through a wall",
+                      steps_, time_, particles.id[p], x.x(), x.y(), x.z()));
+    }
   for (auto& w : walls_) w.point += dt * w.velocity;
 }
 
@@ -373,7 +414,7 @@ void DemSystem::restore(const State& s) {
     walls_[w].point = s.wall_points[w];
   wall_history_ = s.wall_history;
   wall_active_.clear();  // rebuilt from the histories at the next step
-  subs_order_ = -1;  // the particles were replaced: owners and keys are refreshed
+  subs_order_ = -1;      // the particles were replaced: owners and keys are refreshed
   wall_reference_.clear();
   neighbours_.restore(s.pair_history);
 }

@@ -112,14 +112,17 @@ class DemSystem {
   std::vector<ContactHistory> wall_history_;  // [sub-sphere * walls + wall]
   std::vector<std::uint8_t> wall_active_;     // the same, 1 byte each: most walls are far
   std::vector<Vec3> omega_world_;
+  const Vec3* omega_ = nullptr;       // world-frame angular velocities for the contacts
+  double largest_displacement2_ = 0;  // of a sub-sphere since the neighbour list was built
   bool any_periodic_ = false;
-  long sort_count_ = 0;   // reorderings of the particles so far
+  std::vector<Vec3> type_lower_limit_, type_upper_limit_;  // where a particle has left the box
+  long sort_count_ = 0;                                    // reorderings of the particles so far
   long subs_order_ = -1;  // the reordering the sub-spheres' owners and keys are for
   std::size_t subs_particles_ = 0;
   struct NearWall {
     int sub, wall;
   };
-  std::vector<NearWall> near_wall_;  // built with the neighbour list
+  std::vector<NearWall> near_wall_;   // built with the neighbour list
   std::vector<Vec3> wall_reference_;  // the walls' points when it was built
   double elastic_ = 0;
   double time_ = 0;
