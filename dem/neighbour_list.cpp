@@ -99,7 +99,7 @@ void NeighbourList::rebuild(const SubSpheres& s) {
         if (b <= int(a) || s.owner[b] == s.owner[a]) continue;
         const double cutoff = s.radius[a] + s.radius[b] + skin_;
         if (domain_.minimum_image(s.centre[a] - s.centre[b]).squaredNorm() < cutoff * cutoff)
-          pairs_.push_back({int(a), b, {}});
+          pairs_.push_back({int(a), b, effective(s.radius[a], s.radius[b]), {}});
       }
   }
   // Pairs in order of their first sub-sphere, then the second: the list, and so the order in

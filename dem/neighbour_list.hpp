@@ -29,7 +29,8 @@ struct SubSpheres {
 };
 
 struct NeighbourPair {
-  int a, b;  // sub-sphere indices
+  int a, b;                 // sub-sphere indices
+  double effective_radius;  // R* = r_a r_b / (r_a + r_b), fixed while the pair is listed
   ContactHistory history;
 };
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "dem/contact/normal_laws.hpp"
@@ -42,13 +43,15 @@ DemSystem::DemSystem(std::vector<ParticleType> types, std::vector<Material> mate
     type_lower_limit_.push_back(lo);
     type_upper_limit_.push_back(hi);
   }
-  // Derived pair coefficients, once (LAMMPS' mix_coeffs).
+  // Derived pair coefficients, once (LAMMPS' mix_coeffs), by materials and by particle types.
   for (const auto& a : materials_)
     for (const auto& b : materials_) {
       PairProperties p = mix(a, b);
       normal_->prepare(p);
       pairs_.push_back(p);
     }
+  for (const auto& a : types_)
+    for (const auto& b : types_) type_pairs_.push_back(pair(a.material, b.material));
 }
 
 // A sphere's orientation is not integrated (it is never needed): its angular velocity is kept
@@ -142,9 +145,22 @@ void DemSystem::apply(int p, const Vec3& force, const Vec3& arm) {
   particles.torque[p] += arm.cross(force);  // paper eq 9
 }
 
-// Sub-spheres a (of particle i) and b (of particle j), with the normal law compiled in.
-template <class Law>
-void DemSystem::contact(const Law& law, int a, int b, ContactHistory& history) {
+[[noreturn]] void DemSystem::overlap_too_large(int a, int b, double overlap) const {
+  const double smaller = std::min(subs_.radius[a], subs_.radius[b]);
+  throw Error(fmt::format(
+      "step {} (t = {:.6g} s): particles {} and {} overlap by {:.3g} of the smaller sphere's "
+      "radius at ({:.4g}, {:.4g}, {:.4g}); the time step is too large or the particles were "
+      "placed overlapping",
+      steps_, time_, particles.id[subs_.owner[a]], particles.id[subs_.owner[b]], overlap / smaller,
+      subs_.centre[a].x(), subs_.centre[a].y(), subs_.centre[a].z()));
+}
+
+// Sub-spheres a (of particle i) and b (of particle j), with the normal law compiled in. With
+// spheres only, sub-sphere and particle indices coincide and the arms are along the normal.
+template <class Law, bool SpheresOnly>
+void DemSystem::contact(const Law& law, NeighbourPair& pair, Tally& tally) {
+  const int a = pair.a, b = pair.b;
+  ContactHistory& history = pair.history;
   const Vec3 d = any_periodic_ ? domain_.minimum_image(subs_.centre[a] - subs_.centre[b])
                                : Vec3(subs_.centre[a] - subs_.centre[b]);
   const double ra = subs_.radius[a], rb = subs_.radius[b];
@@ -155,25 +171,24 @@ void DemSystem::contact(const Law& law, int a, int b, ContactHistory& history) {
   }
   const double distance = std::sqrt(distance2);
   const double overlap = ra + rb - distance;
-  const int i = subs_.owner[a], j = subs_.owner[b];
-  if (overlap > settings_.max_overlap_fraction * std::min(ra, rb))
-    throw Error(fmt::format(
-        "step {} (t = {:.6g} s): particles {} and {} overlap by {:.3g} of the smaller sphere's "
-        "radius at ({:.4g}, {:.4g}, {:.4g}); the time step is too large or the particles were "
-        "placed overlapping",
-        steps_, time_, particles.id[i], particles.id[j], overlap / std::min(ra, rb),
-        subs_.centre[a].x(), subs_.centre[a].y(), subs_.centre[a].z()));
-  const Vec3 n = d / distance;  // from j to i
-  const Vec3 arm_i = subs_.arm[a] - (ra - 0.5 * overlap) * n;
-  const Vec3 arm_j = subs_.arm[b] + (rb - 0.5 * overlap) * n;
+  if (overlap > settings_.max_overlap_fraction * std::min(ra, rb)) overlap_too_large(a, b, overlap);
+  const int i = SpheresOnly ? a : subs_.owner[a];
+  const int j = SpheresOnly ? b : subs_.owner[b];
+  const Vec3 n = d * (1.0 / distance);  // from j to i
+  Vec3 arm_i = -(ra - 0.5 * overlap) * n;
+  Vec3 arm_j = (rb - 0.5 * overlap) * n;
+  if constexpr (!SpheresOnly) {
+    arm_i += subs_.arm[a];
+    arm_j += subs_.arm[b];
+  }
   const Vec3 v_rel = particles.velocity[i] + omega_[i].cross(arm_i) - particles.velocity[j] -
                      omega_[j].cross(arm_j);
   const int ti = particles.type[i], tj = particles.type[j];
-  const PairProperties& pp = pair(types_[ti].material, types_[tj].material);
+  const PairProperties& pp = type_pairs_[ti * types_.size() + tj];
   ContactState s;
   s.overlap = overlap;
   s.overlap_rate = -v_rel.dot(n);
-  s.effective_radius = effective(ra, rb);
+  s.effective_radius = pair.effective_radius;
   if constexpr (Law::uses_mass) s.effective_mass = effective(types_[ti].mass, types_[tj].mass);
   s.root_radius_overlap = std::sqrt(s.effective_radius * overlap);
   const double fn = law.force(pp, s, history);
@@ -182,15 +197,17 @@ void DemSystem::contact(const Law& law, int a, int b, ContactHistory& history) {
       mindlin_tangential_force(mindlin_stiffness(pp.effective_shear, s), pp.friction, n,
                                v_rel + s.overlap_rate * n, fn, settings_.time_step, history);
   const Vec3 f = fn * n + ft;
-  apply(i, f, arm_i);
-  apply(j, -f, arm_j);
-  elastic_ += 0.4 * fn * overlap;
-  ++contacts_;
+  particles.force[i] += f;
+  particles.force[j] -= f;
+  particles.torque[i] += arm_i.cross(f);  // paper eq 9
+  particles.torque[j] -= arm_j.cross(f);
+  tally.elastic += 0.4 * fn * overlap;
+  ++tally.contacts;
 }
 
 template <class Law>
 void DemSystem::wall_contact(const Law& law, int a, const Wall& wall, ContactHistory& history,
-                             std::uint8_t& active) {
+                             std::uint8_t& active, Tally& tally) {
   double distance;
   Vec3 n;
   const double r = subs_.radius[a];
@@ -227,8 +244,8 @@ void DemSystem::wall_contact(const Law& law, int a, const Wall& wall, ContactHis
       mindlin_tangential_force(mindlin_stiffness(pp.effective_shear, s), pp.friction, n,
                                v_rel + s.overlap_rate * n, fn, settings_.time_step, history);
   apply(i, fn * n + ft, arm);
-  elastic_ += 0.4 * fn * overlap;
-  ++contacts_;
+  tally.elastic += 0.4 * fn * overlap;
+  ++tally.contacts;
 }
 
 // Particles in the order of the cells they lie in (z, then y, then x), so that the two particles of
@@ -297,12 +314,17 @@ void DemSystem::compute_forces() {
     neighbours_.rebuild(subs_);
     rebuild_wall_list();
   }
-  elastic_ = 0;
-  contacts_ = 0;
+  Tally tally;
   with_normal_law(*normal_, [&](const auto& law) {
-    for (auto& pair : neighbours_.pairs()) contact(law, pair.a, pair.b, pair.history);
-    wall_contacts(law);
+    using Law = std::decay_t<decltype(law)>;
+    if (omega_ == particles.omega_body.data())  // spheres only
+      for (auto& pair : neighbours_.pairs()) contact<Law, true>(law, pair, tally);
+    else
+      for (auto& pair : neighbours_.pairs()) contact<Law, false>(law, pair, tally);
+    wall_contacts(law, tally);
   });
+  elastic_ = tally.elastic;
+  contacts_ = tally.contacts;
 }
 
 // A wall that moved more than half the skin since the wall list was built could reach a
@@ -334,12 +356,12 @@ void DemSystem::rebuild_wall_list() {
 }
 
 template <class Law>
-void DemSystem::wall_contacts(const Law& law) {
+void DemSystem::wall_contacts(const Law& law, Tally& tally) {
   const std::size_t nw = walls_.size();
   for (const auto& [a, w] : near_wall_) {
     const std::size_t k = std::size_t(a) * nw + std::size_t(w);
     if (walls_[w].present(time_)) {
-      wall_contact(law, a, walls_[w], wall_history_[k], wall_active_[k]);
+      wall_contact(law, a, walls_[w], wall_history_[k], wall_active_[k], tally);
     } else if (wall_active_[k]) {  // the wall was taken away: its contacts end
       wall_history_[k] = ContactHistory{};
       wall_active_[k] = 0;

@@ -88,20 +88,26 @@ class DemSystem {
   void sort_particles();
   void compute_forces();
   void integrate();
-  template <class Law>
-  void contact(const Law& law, int a, int b, ContactHistory& history);
+  struct Tally {  // summed in registers over the contact loop
+    double elastic = 0;
+    long contacts = 0;
+  };
+  template <class Law, bool SpheresOnly>
+  void contact(const Law& law, NeighbourPair& pair, Tally& tally);
+  [[noreturn]] void overlap_too_large(int a, int b, double overlap) const;
   bool walls_moved() const;
   void rebuild_wall_list();
   template <class Law>
-  void wall_contacts(const Law& law);
+  void wall_contacts(const Law& law, Tally& tally);
   template <class Law>
   void wall_contact(const Law& law, int a, const Wall& wall, ContactHistory& history,
-                    std::uint8_t& active);
+                    std::uint8_t& active, Tally& tally);
   void apply(int p, const Vec3& force, const Vec3& arm);
 
   std::vector<ParticleType> types_;
   std::vector<Material> materials_;
-  std::vector<PairProperties> pairs_;
+  std::vector<PairProperties> pairs_;       // [material * materials + material]
+  std::vector<PairProperties> type_pairs_;  // [type * types + type]
   std::vector<Wall> walls_;
   Domain domain_;
   NormalModelPtr normal_;
