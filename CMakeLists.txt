@@ -23,6 +23,7 @@ include(cmake/version.cmake)
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(flow)
 add_subdirectory(dem)
 if(NOT SHAPEFLOW_UNIT_TESTS_ONLY)
   add_subdirectory(cli)

@@ -37,6 +37,7 @@ function(shapeflow_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(flow)
 add_subdirectory(dem)
 if(NOT SHAPEFLOW_UNIT_TESTS_ONLY)
   add_subdirectory(cli)

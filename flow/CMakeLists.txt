@@ -1,0 +1,11 @@
+# flow: incompressible Navier-Stokes on a staggered Cartesian grid distributed by PETSc. Depends on
+# core only.
+add_library(shapeflow_flow
+  axis.cpp
+  boundary.cpp
+  staggered_grid.cpp
+  laplacian.cpp
+  convection.cpp
+  navier_stokes.cpp
+)
+target_link_libraries(shapeflow_flow PUBLIC shapeflow_core)

@@ -1,0 +1,356 @@
+#include "flow/navier_stokes.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "flow/convection.hpp"
+#include "flow/field_access.hpp"
+#include "flow/laplacian.hpp"
+
+namespace shapeflow::flow {
+
+namespace {
+std::array<int, 3> shifted(std::array<int, 3> n, int d, int by) {
+  n[d] += by;
+  return n;
+}
+
+// Calls f(index) for every owned cell index.
+template <class F>
+void for_owned(const StaggeredGrid& grid, F&& f) {
+  const IndexRange& o = grid.owned();
+  for (int k = o.begin[2]; k < o.end[2]; ++k)
+    for (int j = o.begin[1]; j < o.end[1]; ++j)
+      for (int i = o.begin[0]; i < o.end[0]; ++i) f(std::array<int, 3>{i, j, k});
+}
+
+void create_solver(MPI_Comm comm, Mat matrix, const char* prefix, KSPType type, PCType pc,
+                   PetscKspHandle& ksp) {
+  PETSC_CHECK(KSPCreate(comm, ksp.out()));
+  PETSC_CHECK(KSPSetOperators(ksp, matrix, matrix));
+  PETSC_CHECK(KSPSetOptionsPrefix(ksp, prefix));
+  PETSC_CHECK(KSPSetType(ksp, type));
+  PC preconditioner;
+  PETSC_CHECK(KSPGetPC(ksp, &preconditioner));
+  PETSC_CHECK(PCSetType(preconditioner, pc));
+  PETSC_CHECK(KSPSetTolerances(ksp, 1e-10, 1e-50, PETSC_DEFAULT, 1000));
+  PETSC_CHECK(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE));
+  PETSC_CHECK(KSPSetFromOptions(ksp));
+}
+
+SolveReport solve(KSP ksp, Vec rhs, Vec solution, const char* what, long step) {
+  PETSC_CHECK(KSPSolve(ksp, rhs, solution));
+  KSPConvergedReason reason;
+  PETSC_CHECK(KSPGetConvergedReason(ksp, &reason));
+  SolveReport report;
+  PetscInt iterations;
+  PETSC_CHECK(KSPGetIterationNumber(ksp, &iterations));
+  PETSC_CHECK(KSPGetResidualNorm(ksp, &report.residual));
+  report.iterations = int(iterations);
+  if (reason < 0) {
+    char residual[32];
+    std::snprintf(residual, sizeof residual, "%.3e", report.residual);
+    std::string hint;
+    if (reason == KSP_DIVERGED_INDEFINITE_PC)
+      hint = "; at a tolerance near rounding the AMG preconditioner of the singular pressure "
+             "system loses symmetry: loosen -poisson_ksp_rtol";
+    throw Error(std::string("step ") + std::to_string(step) + ": the " + what +
+                " solve diverged (" + KSPConvergedReasons[reason] + ") after " +
+                std::to_string(iterations) + " iterations, residual " + residual + hint);
+  }
+  return report;
+}
+}  // namespace
+
+NavierStokes::NavierStokes(const StaggeredGrid& grid, const FlowSettings& settings)
+    : grid_(grid), settings_(settings) {
+  if (!(settings_.viscosity > 0)) throw Error("the viscosity must be positive");
+  if (!(settings_.time_step > 0)) throw Error("the time step must be positive");
+  // Matrices need only the 7-point star: a DM of that stencil on the same layout.
+  const PetscInt *lx, *ly, *lz;
+  PetscInt px, py, pz;
+  PETSC_CHECK(DMDAGetOwnershipRanges(grid_.dm(), &lx, &ly, &lz));
+  PETSC_CHECK(DMDAGetInfo(grid_.dm(), nullptr, nullptr, nullptr, nullptr, &px, &py, &pz, nullptr,
+                          nullptr, nullptr, nullptr, nullptr, nullptr));
+  DMBoundaryType type[3];
+  for (int d = 0; d < 3; ++d)
+    type[d] = grid_.periodic(d) ? DM_BOUNDARY_PERIODIC : DM_BOUNDARY_GHOSTED;
+  PETSC_CHECK(DMDACreate3d(grid_.comm(), type[0], type[1], type[2], DMDA_STENCIL_STAR,
+                           grid_.cells(0), grid_.cells(1), grid_.cells(2), px, py, pz, 1, 1, lx,
+                           ly, lz, matrix_dm_.out()));
+  PETSC_CHECK(DMSetUp(matrix_dm_));
+
+  for (int c = 0; c < 3; ++c) {
+    for (auto* v : {&velocity_[c], &convection_old_[c], &known_[c], &volume_[c], &rhs_[c]})
+      PETSC_CHECK(DMCreateGlobalVector(grid_.dm(), v->out()));
+    PETSC_CHECK(VecSet(velocity_[c], 0.0));
+  }
+  for (auto* v : {&pressure_, &phi_, &work_, &poisson_rhs_})
+    PETSC_CHECK(DMCreateGlobalVector(grid_.dm(), v->out()));
+  PETSC_CHECK(VecSet(pressure_, 0.0));
+  PETSC_CHECK(VecSet(phi_, 0.0));
+  set_velocity([](const Vec3&) { return Vec3::Zero(); });
+  assemble_poisson_matrix();
+}
+
+void NavierStokes::fill_boundary_ghosts(int c, LocalField& field) const {
+  const IndexRange& o = grid_.owned();
+  const IndexRange& g = grid_.ghosted();
+  for (int d = 0; d < 3; ++d) {
+    if (grid_.periodic(d)) continue;
+    const int n = grid_.cells(d);
+    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+    for (int s = 0; s < 2; ++s) {
+      if ((s == 0 && o.begin[d] != 0) || (s == 1 && o.end[d] != n)) continue;
+      const BoundaryCondition& bc = grid_.boundaries().side[d][s];
+      const int first = s == 0 ? g.begin[d] : n, last = s == 0 ? 0 : g.end[d];
+      for (int a = g.begin[e1]; a < g.end[e1]; ++a)
+        for (int b = g.begin[e2]; b < g.end[e2]; ++b) {
+          std::array<int, 3> at{};
+          at[e1] = a;
+          at[e2] = b;
+          for (int x = first; x < last; ++x) {
+            at[d] = x;
+            double value;
+            if (c == d) {
+              value = bc.velocity(d);
+            } else if (c == pressure || !bc.tangential_dirichlet()) {
+              std::array<int, 3> inside = at;
+              inside[d] = s == 0 ? 0 : n - 1;
+              value = field.at(inside);
+            } else {
+              value = bc.velocity(c);
+            }
+            field(at[0], at[1], at[2]) = value;
+          }
+          if (c == d && s == 0) {  // the owned lower boundary face
+            at[d] = 0;
+            field(at[0], at[1], at[2]) = bc.velocity(d);
+          }
+        }
+    }
+  }
+}
+
+void NavierStokes::set_velocity(const std::function<Vec3(const Vec3&)>& velocity) {
+  for (int c = 0; c < 3; ++c) {
+    OwnedField u(grid_.dm(), velocity_[c]);
+    for_owned(grid_, [&](const std::array<int, 3>& n) {
+      u(n[0], n[1], n[2]) =
+          grid_.boundary_face(c, n[c])
+              ? grid_.boundaries().side[c][n[c] == 0 ? 0 : 1].velocity(c)
+              : velocity(grid_.position(c, n[0], n[1], n[2]))(c);
+    });
+  }
+  assemble_momentum_matrices();
+}
+
+void NavierStokes::set_pressure(const std::function<double(const Vec3&)>& p) {
+  OwnedField field(grid_.dm(), pressure_);
+  for_owned(grid_, [&](const std::array<int, 3>& n) {
+    field(n[0], n[1], n[2]) = p(grid_.position(pressure, n[0], n[1], n[2]));
+  });
+}
+
+// (V/dt - nu/2 L) per component, with the prescribed values of the boundary faces and ghosts
+// moved into known_ (nu times their weights), and the control volumes in volume_.
+void NavierStokes::assemble_momentum_matrices() {
+  const double dt = settings_.time_step, nu = settings_.viscosity;
+  for (int c = 0; c < 3; ++c) {
+    PETSC_CHECK(DMCreateMatrix(matrix_dm_, momentum_[c].out()));
+    PETSC_CHECK(MatSetOption(momentum_[c], MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+    LocalField u(grid_.dm(), velocity_[c]);
+    fill_boundary_ghosts(c, u);
+    {
+      OwnedField known(grid_.dm(), known_[c]);
+      OwnedField volume(grid_.dm(), volume_[c]);
+      for_owned(grid_, [&](const std::array<int, 3>& n) {
+        MatStencil row{n[2], n[1], n[0], 0};
+        const StencilRow r = laplacian_row(grid_, c, n);
+        volume(n[0], n[1], n[2]) = r.volume;
+        known(n[0], n[1], n[2]) = 0;
+        if (grid_.boundary_face(c, n[c])) {
+          const double diagonal = r.volume / dt;
+          PETSC_CHECK(MatSetValuesStencil(momentum_[c], 1, &row, 1, &row, &diagonal,
+                                          INSERT_VALUES));
+          return;
+        }
+        MatStencil columns[10];
+        double values[10];
+        int count = 0;
+        double b = 0;
+        for (int e = 0; e < r.size; ++e) {
+          const StencilEntry& entry = r.entries[e];
+          const std::array<int, 3> at{n[0] + entry.offset[0], n[1] + entry.offset[1],
+                                      n[2] + entry.offset[2]};
+          if (entry.known) {
+            b += entry.weight * u.at(at);
+            continue;
+          }
+          columns[count] = MatStencil{at[2], at[1], at[0], 0};
+          values[count] = -0.5 * nu * entry.weight;
+          if (entry.offset == std::array<int, 3>{0, 0, 0}) values[count] += r.volume / dt;
+          ++count;
+        }
+        known(n[0], n[1], n[2]) = nu * b;
+        PETSC_CHECK(
+            MatSetValuesStencil(momentum_[c], 1, &row, count, columns, values, INSERT_VALUES));
+      });
+    }
+    PETSC_CHECK(MatAssemblyBegin(momentum_[c], MAT_FINAL_ASSEMBLY));
+    PETSC_CHECK(MatAssemblyEnd(momentum_[c], MAT_FINAL_ASSEMBLY));
+    create_solver(grid_.comm(), momentum_[c], "velocity_", KSPGMRES, PCJACOBI, momentum_solver_[c]);
+  }
+}
+
+// -L for the pressure correction (symmetric positive semi-definite; the constants are its null
+// space, as no side fixes the pressure).
+void NavierStokes::assemble_poisson_matrix() {
+  PETSC_CHECK(DMCreateMatrix(matrix_dm_, poisson_matrix_.out()));
+  for_owned(grid_, [&](const std::array<int, 3>& n) {
+    MatStencil row{n[2], n[1], n[0], 0};
+    const StencilRow r = laplacian_row(grid_, pressure, n);
+    MatStencil columns[10];
+    double values[10];
+    for (int e = 0; e < r.size; ++e) {
+      const auto& entry = r.entries[e];
+      columns[e] = MatStencil{n[2] + entry.offset[2], n[1] + entry.offset[1],
+                              n[0] + entry.offset[0], 0};
+      values[e] = -entry.weight;
+    }
+    PETSC_CHECK(
+        MatSetValuesStencil(poisson_matrix_, 1, &row, r.size, columns, values, INSERT_VALUES));
+  });
+  PETSC_CHECK(MatAssemblyBegin(poisson_matrix_, MAT_FINAL_ASSEMBLY));
+  PETSC_CHECK(MatAssemblyEnd(poisson_matrix_, MAT_FINAL_ASSEMBLY));
+  MatNullSpace constants;
+  PETSC_CHECK(MatNullSpaceCreate(grid_.comm(), PETSC_TRUE, 0, nullptr, &constants));
+  PETSC_CHECK(MatSetNullSpace(poisson_matrix_, constants));
+  PETSC_CHECK(MatNullSpaceDestroy(&constants));
+  create_solver(grid_.comm(), poisson_matrix_, "poisson_", KSPCG, PCHYPRE, poisson_solver_);
+}
+
+void NavierStokes::step() {
+  predict();
+  project();
+  time_ += settings_.time_step;
+  ++steps_;
+}
+
+// rhs = (V/dt) u^n - (3/2 N^n - 1/2 N^(n-1)) + nu/2 (L u^n + b) + nu/2 b - V grad p^n + V f,
+// with (nu/2) L u^n = (V/dt) u^n - M u^n from the assembled matrix M = V/dt - nu/2 L.
+void NavierStokes::predict() {
+  const double dt = settings_.time_step;
+  LocalField u0(grid_.dm(), velocity_[0]), u1(grid_.dm(), velocity_[1]),
+      u2(grid_.dm(), velocity_[2]);
+  LocalField* u[3] = {&u0, &u1, &u2};
+  for (int c = 0; c < 3; ++c) fill_boundary_ghosts(c, *u[c]);
+  const VelocityView view{&u0, &u1, &u2};
+  LocalField p(grid_.dm(), pressure_);
+  for (int c = 0; c < 3; ++c) {
+    PETSC_CHECK(MatMult(momentum_[c], velocity_[c], work_));
+    OwnedField rhs(grid_.dm(), rhs_[c]), mu(grid_.dm(), work_), known(grid_.dm(), known_[c]),
+        volume(grid_.dm(), volume_[c]), old(grid_.dm(), convection_old_[c]);
+    for_owned(grid_, [&](const std::array<int, 3>& n) {
+      const double V = volume(n[0], n[1], n[2]);
+      const double un = u[c]->at(n);
+      if (grid_.boundary_face(c, n[c])) {
+        rhs(n[0], n[1], n[2]) = V / dt * un;
+        return;
+      }
+      const double N = convection_at(grid_, c, n, view);
+      const double previous = steps_ == 0 ? N : old(n[0], n[1], n[2]);
+      old(n[0], n[1], n[2]) = N;
+      const double grad_p = (p.at(n) - p.at(shifted(n, c, -1))) / grid_.control_width(c, c, n[c]);
+      rhs(n[0], n[1], n[2]) = 2 * V / dt * un - mu(n[0], n[1], n[2]) + known(n[0], n[1], n[2]) -
+                              (1.5 * N - 0.5 * previous) - V * grad_p +
+                              V * settings_.body_force(c);
+    });
+  }
+  for (int c = 0; c < 3; ++c)
+    velocity_reports_[c] = solve(momentum_solver_[c], rhs_[c], velocity_[c], "velocity", steps_);
+}
+
+// -L phi = -V div(u*) / dt; then u = u* - dt grad(phi) on the faces that are not prescribed.
+void NavierStokes::project() {
+  const double dt = settings_.time_step;
+  {
+    LocalField u0(grid_.dm(), velocity_[0]), u1(grid_.dm(), velocity_[1]),
+        u2(grid_.dm(), velocity_[2]);
+    LocalField* u[3] = {&u0, &u1, &u2};
+    for (int c = 0; c < 3; ++c) fill_boundary_ghosts(c, *u[c]);
+    OwnedField rhs(grid_.dm(), poisson_rhs_);
+    for_owned(grid_, [&](const std::array<int, 3>& n) {
+      double volume = 1;
+      for (int d = 0; d < 3; ++d) volume *= grid_.axis(d).width_wrapped(n[d]);
+      double flux = 0;
+      for (int d = 0; d < 3; ++d)
+        flux += volume / grid_.axis(d).width_wrapped(n[d]) *
+                (u[d]->at(shifted(n, d, 1)) - u[d]->at(n));
+      rhs(n[0], n[1], n[2]) = -flux / dt;
+    });
+  }
+  MatNullSpace constants;
+  PETSC_CHECK(MatGetNullSpace(poisson_matrix_, &constants));
+  PETSC_CHECK(MatNullSpaceRemove(constants, poisson_rhs_));
+  poisson_ = solve(poisson_solver_, poisson_rhs_, phi_, "pressure", steps_);
+  {
+    LocalField phi(grid_.dm(), phi_);
+    for (int c = 0; c < 3; ++c) {
+      OwnedField u(grid_.dm(), velocity_[c]);
+      for_owned(grid_, [&](const std::array<int, 3>& n) {
+        if (grid_.boundary_face(c, n[c])) return;
+        u(n[0], n[1], n[2]) -=
+            dt * (phi.at(n) - phi.at(shifted(n, c, -1))) / grid_.control_width(c, c, n[c]);
+      });
+    }
+  }
+  PETSC_CHECK(VecAXPY(pressure_, 1.0, phi_));
+}
+
+double NavierStokes::largest_divergence() const {
+  LocalField u0(grid_.dm(), velocity_[0]), u1(grid_.dm(), velocity_[1]),
+      u2(grid_.dm(), velocity_[2]);
+  LocalField* u[3] = {&u0, &u1, &u2};
+  for (int c = 0; c < 3; ++c) fill_boundary_ghosts(c, *u[c]);
+  double largest = 0;
+  for_owned(grid_, [&](const std::array<int, 3>& n) {
+    double div = 0;
+    for (int d = 0; d < 3; ++d)
+      div += (u[d]->at(shifted(n, d, 1)) - u[d]->at(n)) / grid_.axis(d).width_wrapped(n[d]);
+    largest = std::max(largest, std::abs(div));
+  });
+  double all = 0;
+  MPI_Allreduce(&largest, &all, 1, MPI_DOUBLE, MPI_MAX, grid_.comm());
+  return all;
+}
+
+double NavierStokes::kinetic_energy() const {
+  double sum = 0;
+  for (int c = 0; c < 3; ++c) {
+    OwnedField u(grid_.dm(), velocity_[c]), volume(grid_.dm(), volume_[c]);
+    for_owned(grid_, [&](const std::array<int, 3>& n) {
+      if (grid_.boundary_face(c, n[c])) return;
+      sum += 0.5 * u(n[0], n[1], n[2]) * u(n[0], n[1], n[2]) * volume(n[0], n[1], n[2]);
+    });
+  }
+  double all = 0;
+  MPI_Allreduce(&sum, &all, 1, MPI_DOUBLE, MPI_SUM, grid_.comm());
+  return all;
+}
+
+double NavierStokes::largest_error(const std::function<Vec3(const Vec3&)>& exact) const {
+  double largest = 0;
+  for (int c = 0; c < 3; ++c) {
+    OwnedField u(grid_.dm(), velocity_[c]);
+    for_owned(grid_, [&](const std::array<int, 3>& n) {
+      const double e = u(n[0], n[1], n[2]) - exact(grid_.position(c, n[0], n[1], n[2]))(c);
+      largest = std::max(largest, std::abs(e));
+    });
+  }
+  double all = 0;
+  MPI_Allreduce(&largest, &all, 1, MPI_DOUBLE, MPI_MAX, grid_.comm());
+  return all;
+}
+
+}  // namespace shapeflow::flow

@@ -1,0 +1,79 @@
+#pragma once
+// Incompressible Navier-Stokes on the staggered grid by an incremental pressure-correction
+// projection (Kim & Moin 1985; van Kan 1986), second order in time:
+//   predict   (u* - u^n)/dt = -(3/2 N^n - 1/2 N^(n-1)) + nu/2 lap(u* + u^n) - grad p^n + f
+//             (Adams-Bashforth 2 for convection, Crank-Nicolson for viscosity: one KSP solve per
+//             component),
+//   project   lap(phi) = div(u*) / dt        (KSP, CG + BoomerAMG by default),
+//   correct   u^(n+1) = u* - dt grad(phi),   p^(n+1) = p^n + phi.
+// The first step takes N^(n-1) = N^n. Pressures are kinematic (p / rho). Solver settings come from
+// the PETSc options database under the prefixes velocity_ and poisson_
+// (e.g. -poisson_ksp_rtol 1e-10, -poisson_pc_hypre_type boomeramg).
+#include <array>
+#include <functional>
+
+#include "core/math.hpp"
+#include "core/runtime/petsc_handles.hpp"
+#include "flow/staggered_grid.hpp"
+
+namespace shapeflow::flow {
+
+struct FlowSettings {
+  double viscosity = 1.0;  // kinematic, m^2/s
+  double time_step = 1e-3;
+  Vec3 body_force = Vec3::Zero();  // acceleration, e.g. a mean pressure gradient over rho
+};
+
+struct SolveReport {
+  int iterations = 0;
+  double residual = 0;
+};
+
+class NavierStokes {
+ public:
+  NavierStokes(const StaggeredGrid& grid, const FlowSettings& settings);
+
+  // Each component evaluated at its own nodes; boundary faces keep their prescribed values.
+  void set_velocity(const std::function<Vec3(const Vec3&)>& velocity);
+  void set_pressure(const std::function<double(const Vec3&)>& pressure);
+  void step();
+
+  Vec velocity(int c) const { return velocity_[c]; }
+  Vec pressure_field() const { return pressure_; }
+  const StaggeredGrid& grid() const { return grid_; }
+  const FlowSettings& settings() const { return settings_; }
+  double time() const { return time_; }
+  long step_count() const { return steps_; }
+  const SolveReport& poisson_report() const { return poisson_; }
+  const std::array<SolveReport, 3>& velocity_reports() const { return velocity_reports_; }
+
+  // The largest |div u| over the cells, and the kinetic energy 1/2 sum u^2 V (per unit density).
+  double largest_divergence() const;
+  double kinetic_energy() const;
+  // The largest |u_c - exact_c| over the unknowns of all components (for tests).
+  double largest_error(const std::function<Vec3(const Vec3&)>& exact) const;
+
+ private:
+  void fill_boundary_ghosts(int c, class LocalField& field) const;
+  void assemble_momentum_matrices();
+  void assemble_poisson_matrix();
+  void predict();
+  void project();
+
+  const StaggeredGrid& grid_;
+  FlowSettings settings_;
+  PetscDmHandle matrix_dm_;  // a star stencil of width 1 on the same layout, for the matrices
+  std::array<PetscVecHandle, 3> velocity_, convection_old_, known_, volume_;
+  std::array<PetscVecHandle, 3> rhs_;
+  PetscVecHandle pressure_, phi_, work_, poisson_rhs_;
+  std::array<PetscMatHandle, 3> momentum_;
+  PetscMatHandle poisson_matrix_;
+  std::array<PetscKspHandle, 3> momentum_solver_;
+  PetscKspHandle poisson_solver_;
+  SolveReport poisson_;
+  std::array<SolveReport, 3> velocity_reports_;
+  double time_ = 0;
+  long steps_ = 0;
+};
+
+}  // namespace shapeflow::flow

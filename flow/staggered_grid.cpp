@@ -1,0 +1,53 @@
+#include "flow/staggered_grid.hpp"
+
+#include <cmath>
+
+namespace shapeflow::flow {
+
+StaggeredGrid::StaggeredGrid(MPI_Comm comm, std::array<Axis, 3> axes, Boundaries boundaries,
+                             int stencil_width)
+    : comm_(comm), axes_(std::move(axes)), boundaries_(std::move(boundaries)) {
+  boundaries_.validate();
+  DMBoundaryType type[3];
+  for (int d = 0; d < 3; ++d) {
+    axes_[d] = Axis(axes_[d].faces(), periodic(d));
+    type[d] = periodic(d) ? DM_BOUNDARY_PERIODIC : DM_BOUNDARY_GHOSTED;
+    if (cells(d) < stencil_width && periodic(d))
+      throw Error("a periodic direction needs at least as many cells as the stencil width");
+  }
+  PETSC_CHECK(DMDACreate3d(comm, type[0], type[1], type[2], DMDA_STENCIL_BOX, cells(0), cells(1),
+                           cells(2), PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE, 1, stencil_width,
+                           nullptr, nullptr, nullptr, dm_.out()));
+  PETSC_CHECK(DMSetUp(dm_));
+  PetscInt b[3], n[3], gb[3], gn[3];
+  PETSC_CHECK(DMDAGetCorners(dm_, &b[0], &b[1], &b[2], &n[0], &n[1], &n[2]));
+  PETSC_CHECK(DMDAGetGhostCorners(dm_, &gb[0], &gb[1], &gb[2], &gn[0], &gn[1], &gn[2]));
+  for (int d = 0; d < 3; ++d) {
+    owned_.begin[d] = int(b[d]);
+    owned_.end[d] = int(b[d] + n[d]);
+    ghosted_.begin[d] = int(gb[d]);
+    ghosted_.end[d] = int(gb[d] + gn[d]);
+  }
+}
+
+double StaggeredGrid::node(int c, int d, int index) const {
+  const Axis& a = axes_[d];
+  const int n = a.cells();
+  if (c == d) {
+    if (periodic(d)) {
+      const int wraps = int(std::floor(double(index) / n));
+      return a.face(index - wraps * n) + wraps * a.length();
+    }
+    return a.face(std::clamp(index, 0, n));
+  }
+  if (!periodic(d) && (index < 0 || index >= n)) return index < 0 ? a.lower() : a.upper();
+  return a.centre_wrapped(index);
+}
+
+double StaggeredGrid::control_width(int c, int d, int index) const {
+  const Axis& a = axes_[d];
+  if (c == d) return a.centre_wrapped(index) - a.centre_wrapped(index - 1);
+  return a.width_wrapped(index);
+}
+
+}  // namespace shapeflow::flow

@@ -1,0 +1,64 @@
+#pragma once
+// The staggered Cartesian grid distributed by PETSc: one DMDA of cells (dof 1) carries the
+// pressure and, by index convention, each velocity component: u_c(i, j, k) lives on the lower
+// face of cell (i, j, k) in direction c (at x_c = face_c(i), the other coordinates at the cell
+// centre). Along a non-periodic direction c the face index 0 (owned) and n (a ghost) are the two
+// boundary faces, whose values are prescribed. Ghost cells outside a non-periodic side hold the
+// boundary value of the tangential components.
+#include <petscdmda.h>
+
+#include <array>
+
+#include "core/math.hpp"
+#include "core/runtime/petsc_handles.hpp"
+#include "flow/axis.hpp"
+#include "flow/boundary.hpp"
+
+namespace shapeflow::flow {
+
+inline constexpr int pressure = 3;  // the "component" index of cell-centred fields
+
+struct IndexRange {
+  std::array<int, 3> begin{}, end{};  // [begin, end) per direction
+  int size(int d) const { return end[d] - begin[d]; }
+};
+
+class StaggeredGrid {
+ public:
+  StaggeredGrid(MPI_Comm comm, std::array<Axis, 3> axes, Boundaries boundaries,
+                int stencil_width = 2);
+
+  MPI_Comm comm() const { return comm_; }
+  DM dm() const { return dm_; }
+  const Axis& axis(int d) const { return axes_[d]; }
+  const Boundaries& boundaries() const { return boundaries_; }
+  int cells(int d) const { return axes_[d].cells(); }
+  long cell_count() const { return long(cells(0)) * cells(1) * cells(2); }
+  const IndexRange& owned() const { return owned_; }
+  const IndexRange& ghosted() const { return ghosted_; }
+  bool periodic(int d) const { return boundaries_.periodic(d); }
+
+  // Coordinate along d of the unknown of component c at index `index` along d: a face if d == c,
+  // a cell centre otherwise; periodic ghosts are shifted by the period, and the ghosts beyond a
+  // non-periodic side (for c != d) sit on the side itself.
+  double node(int c, int d, int index) const;
+  Vec3 position(int c, int i, int j, int k) const {
+    return {node(c, 0, i), node(c, 1, j), node(c, 2, k)};
+  }
+  // Extent along d of the control volume of component c's unknown at `index`: between the
+  // neighbouring centres if d == c, the cell itself otherwise.
+  double control_width(int c, int d, int index) const;
+  // Whether component c's unknown at index i along c is a boundary face (its value prescribed).
+  bool boundary_face(int c, int i) const {
+    return c < 3 && !periodic(c) && (i == 0 || i == cells(c));
+  }
+
+ private:
+  MPI_Comm comm_;
+  std::array<Axis, 3> axes_;
+  Boundaries boundaries_;
+  PetscDmHandle dm_;
+  IndexRange owned_, ghosted_;
+};
+
+}  // namespace shapeflow::flow

@@ -1,0 +1,5 @@
+shapeflow_test(test_flow_unit LABELS unit RANKS 1 LIBRARIES shapeflow_flow SOURCES
+  test_navier_stokes.cpp)
+
+shapeflow_test(test_flow_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_flow SOURCES
+  test_navier_stokes_mpi.cpp)

@@ -1,0 +1,108 @@
+// The projection scheme against exact solutions: Taylor-Green vortex decay (second order in space
+// and in time), Poiseuille and Couette flow (exact on the grid to the solver tolerance), and a
+// discretely divergence-free field after every step.
+#include <gtest/gtest.h>
+#include <petscsys.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "flow_fixtures.hpp"
+
+namespace shapeflow::flow {
+namespace {
+
+// Largest velocity error at t_end of the Taylor-Green vortex on n x n cells with time step dt.
+double taylor_green_error(int n, double dt, double t_end, double* divergence = nullptr) {
+  const test::TaylorGreen tg{0.1};
+  const StaggeredGrid grid = test::periodic_box(PETSC_COMM_SELF, n);
+  NavierStokes flow(grid, {.viscosity = tg.nu, .time_step = dt});
+  flow.set_velocity([&](const Vec3& x) { return tg.velocity(x, 0); });
+  flow.set_pressure([&](const Vec3& x) { return tg.pressure(x, 0); });
+  const long steps = std::lround(t_end / dt);
+  for (long s = 0; s < steps; ++s) flow.step();
+  if (divergence) *divergence = flow.largest_divergence();
+  return flow.largest_error([&](const Vec3& x) { return tg.velocity(x, flow.time()); });
+}
+
+class FlowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    PetscOptionsSetValue(nullptr, "-poisson_ksp_rtol", "1e-12");
+    PetscOptionsSetValue(nullptr, "-velocity_ksp_rtol", "1e-12");
+  }
+};
+
+// Space: at a fixed Courant number the error falls as h^2 (the time error, O(dt^2), falls with it).
+TEST_F(FlowTest, TaylorGreenConvergesAtSecondOrderInSpace) {
+  double previous = 0, divergence = 0;
+  for (int n : {16, 32, 64}) {
+    const double h = 2 * pi / n;
+    const double e = taylor_green_error(n, 0.5 * h, 1.0, &divergence);
+    if (previous > 0) {
+      const double order = std::log2(previous / e);
+      std::printf("Taylor-Green n = %d: error %.3e, order %.2f, |div u| %.1e\n", n, e, order,
+                  divergence);
+      EXPECT_NEAR(order, 2.0, 0.15) << "n = " << n;
+    } else {
+      std::printf("Taylor-Green n = %d: error %.3e\n", n, e);
+    }
+    EXPECT_LT(divergence, 1e-9);
+    previous = e;
+  }
+}
+
+// Time: on one grid, against the same grid's solution at a 16 times smaller step.
+TEST_F(FlowTest, TaylorGreenConvergesAtSecondOrderInTime) {
+  const int n = 32;
+  const test::TaylorGreen tg{0.1};
+  auto run = [&](double dt) {
+    const StaggeredGrid grid = test::periodic_box(PETSC_COMM_SELF, n);
+    NavierStokes flow(grid, {.viscosity = tg.nu, .time_step = dt});
+    flow.set_velocity([&](const Vec3& x) { return tg.velocity(x, 0); });
+    flow.set_pressure([&](const Vec3& x) { return tg.pressure(x, 0); });
+    for (long s = 0; s < std::lround(1.0 / dt); ++s) flow.step();
+    return flow.kinetic_energy();
+  };
+  const double reference = run(1.0 / 640);
+  const double e1 = std::abs(run(1.0 / 10) - reference), e2 = std::abs(run(1.0 / 20) - reference),
+               e3 = std::abs(run(1.0 / 40) - reference);
+  std::printf("kinetic energy error at dt = 1/10, 1/20, 1/40: %.3e %.3e %.3e, orders %.2f %.2f\n",
+              e1, e2, e3, std::log2(e1 / e2), std::log2(e2 / e3));
+  EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.2);
+}
+
+// Plane Poiseuille flow driven by a body force G: u = G / (2 nu) y (H - y). The quadratic wall
+// closure and the central interior stencil are exact for it, so the grid solution equals the
+// exact profile to the solver tolerance whatever the resolution; from rest it is reached too.
+TEST_F(FlowTest, PoiseuilleIsExactOnTheGrid) {
+  const double nu = 0.01, G = 1e-3, H = 1.0;
+  auto exact = [&](const Vec3& x) { return Vec3(G / (2 * nu) * x.y() * (H - x.y()), 0, 0); };
+  const StaggeredGrid grid = test::channel(PETSC_COMM_SELF, 12, H);
+  const double h = H / 12;
+  NavierStokes flow(grid, {.viscosity = nu, .time_step = 10 * h * h / nu,
+                           .body_force = Vec3(G, 0, 0)});
+  for (int s = 0; s < 400; ++s) flow.step();
+  const double peak = G / (8 * nu) * H * H;
+  const double error = flow.largest_error(exact) / peak;
+  std::printf("Poiseuille from rest after 400 steps: largest error / peak velocity %.2e\n", error);
+  EXPECT_LT(error, 1e-9);
+  EXPECT_LT(flow.largest_divergence(), 1e-12);
+}
+
+// Couette flow between a wall at rest and one moving at U: u = U y / H, exact on the grid. The
+// step keeps the Courant number at 0.5 (explicit convection).
+TEST_F(FlowTest, CouetteIsExactOnTheGrid) {
+  const double nu = 0.1, U = 0.2, H = 1.0;
+  const StaggeredGrid grid = test::channel(PETSC_COMM_SELF, 10, H, U);
+  const double h = H / 10;
+  NavierStokes flow(grid, {.viscosity = nu, .time_step = 0.5 * h / U});
+  for (int s = 0; s < 400; ++s) flow.step();
+  const double error =
+      flow.largest_error([&](const Vec3& x) { return Vec3(U * x.y() / H, 0, 0); }) / U;
+  std::printf("Couette from rest after 400 steps: largest error / wall speed %.2e\n", error);
+  EXPECT_LT(error, 1e-9);
+}
+
+}  // namespace
+}  // namespace shapeflow::flow
