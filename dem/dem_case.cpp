@@ -35,7 +35,8 @@ void declare_dem_keys(Schema& s, const CaseFile& file) {
       .with_unit("m")
       .at_least(0)
       .by_default(0.0)
-      .describe("neighbour-list skin (0: a quarter of the smallest sphere radius)");
+      .describe(
+          "neighbour-list skin (0: a quarter of the smallest particle's volume-equivalent radius)");
   s.real("dem.impact_speed")
       .with_unit("m/s")
       .at_least(0)

@@ -47,6 +47,7 @@ void NeighbourList::rebuild(const SubSpheres& s) {
   pairs_.clear();
   if (s.size() == 0) return;
 
+  const bool any_periodic = domain_.periodic[0] || domain_.periodic[1] || domain_.periodic[2];
   double largest = 0;
   for (double r : s.radius) largest = std::max(largest, r);
   const double reach = 2 * largest + skin_;
@@ -74,38 +75,64 @@ void NeighbourList::rebuild(const SubSpheres& s) {
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (std::size_t i = 0; i < s.size(); ++i) order[fill[cell[i]]++] = int(i);
 
+  // Cell by cell, over half the neighbouring cells (the 13 "forward" ones, and the cell itself
+  // with b after a), so that each pair is met once; where a periodic direction has fewer than
+  // three cells the forward cells could repeat, and the full 27 with b > a are used instead.
+  // A pair is stored with the smaller stable key first: its history (the tangential force on the
+  // first sub-sphere) keeps its orientation when the particles are reordered. The order of the
+  // list depends on the positions and the sub-sphere order only, so that a restarted run builds
+  // the same list as the uninterrupted one.
+  bool half = true;
+  for (int k = 0; k < 3; ++k) half &= !(domain_.periodic[k] && cells(k) < 3);
+  auto add = [&](int a, int b) {
+    if (s.owner[a] == s.owner[b]) return;
+    const double cutoff = s.radius[a] + s.radius[b] + skin_;
+    const Vec3 d = any_periodic ? domain_.minimum_image(s.centre[a] - s.centre[b])
+                                : Vec3(s.centre[a] - s.centre[b]);
+    if (d.squaredNorm() >= cutoff * cutoff) return;
+    if (s.key[a] > s.key[b]) std::swap(a, b);
+    pairs_.push_back({a, b, effective(s.radius[a], s.radius[b]), {}});
+  };
   std::vector<int> neighbours;
-  for (std::size_t a = 0; a < s.size(); ++a) {
-    const Eigen::Vector3i c = cell_of(s.centre[a]);
-    neighbours.clear();
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          Eigen::Vector3i n = c + Eigen::Vector3i(dx, dy, dz);
-          bool inside = true;
-          for (int k = 0; k < 3; ++k) {
-            if (domain_.periodic[k])
-              n(k) = ((n(k) % cells(k)) + cells(k)) % cells(k);
-            else if (n(k) < 0 || n(k) >= cells(k))
-              inside = false;
-          }
-          if (inside) neighbours.push_back(flat(n));
+  for (int cz = 0; cz < cells.z(); ++cz)
+    for (int cy = 0; cy < cells.y(); ++cy)
+      for (int cx = 0; cx < cells.x(); ++cx) {
+        const int here = flat(Eigen::Vector3i(cx, cy, cz));
+        if (start[here] == start[here + 1]) continue;
+        neighbours.clear();
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const int forward = dz != 0 ? dz : dy != 0 ? dy : dx;
+              if (half && forward <= 0) continue;  // the cell itself is done below
+              Eigen::Vector3i n(cx + dx, cy + dy, cz + dz);
+              bool inside = true;
+              for (int k = 0; k < 3; ++k) {
+                if (domain_.periodic[k])
+                  n(k) = ((n(k) % cells(k)) + cells(k)) % cells(k);
+                else if (n(k) < 0 || n(k) >= cells(k))
+                  inside = false;
+              }
+              if (inside) neighbours.push_back(flat(n));
+            }
+        if (!half) {
+          std::sort(neighbours.begin(), neighbours.end());
+          neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
         }
-    std::sort(neighbours.begin(), neighbours.end());
-    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-    for (int n : neighbours)
-      for (int k = start[n]; k < start[n + 1]; ++k) {
-        const int b = order[k];
-        if (b <= int(a) || s.owner[b] == s.owner[a]) continue;
-        const double cutoff = s.radius[a] + s.radius[b] + skin_;
-        if (domain_.minimum_image(s.centre[a] - s.centre[b]).squaredNorm() < cutoff * cutoff)
-          pairs_.push_back({int(a), b, effective(s.radius[a], s.radius[b]), {}});
+        for (int ka = start[here]; ka < start[here + 1]; ++ka) {
+          const int a = order[ka];
+          if (half) {
+            for (int k = ka + 1; k < start[here + 1]; ++k) add(a, order[k]);
+            for (int n : neighbours)
+              for (int k = start[n]; k < start[n + 1]; ++k) add(a, order[k]);
+          } else {
+            for (int n : neighbours)
+              for (int k = start[n]; k < start[n + 1]; ++k)
+                if (order[k] > a) add(a, order[k]);
+          }
+        }
       }
-  }
-  // Pairs in order of their first sub-sphere, then the second: the list, and so the order in
-  // which forces are summed, depends on the positions only.
-  std::sort(pairs_.begin(), pairs_.end(),
-            [](const auto& x, const auto& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  if (kept.empty()) return;
   for (auto& p : pairs_) {
     auto it = kept.find({s.key[p.a], s.key[p.b]});
     if (it != kept.end()) p.history = it->second;

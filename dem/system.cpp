@@ -14,9 +14,13 @@
 namespace shapeflow::dem {
 
 namespace {
+// A quarter of the smallest particle's volume-equivalent radius: the distance particles travel
+// between rebuilds scales with the particle, not with its clump's spheres (a clump's smaller
+// spheres would otherwise rebuild the list twice as often).
 double default_skin(const std::vector<ParticleType>& types) {
   double smallest = 1e300;
-  for (const auto& t : types) smallest = std::min(smallest, t.smallest_radius);
+  for (const auto& t : types)
+    smallest = std::min(smallest, 0.5 * std::cbrt(6 * t.mass / (pi * t.density)));
   return 0.25 * smallest;
 }
 }  // namespace
@@ -122,9 +126,10 @@ void DemSystem::refresh_particles() {
       ++a;
       continue;
     }
-    omega_world_[p] = particles.orientation[p] * particles.omega_body[p];
+    const Mat3 rotation = particles.orientation[p].toRotationMatrix();  // once for all spheres
+    omega_world_[p] = rotation * particles.omega_body[p];
     for (std::size_t k = 0; k < t.spheres.size(); ++k, ++a) {
-      const Vec3 arm = particles.orientation[p] * t.spheres[k].centre;
+      const Vec3 arm = rotation * t.spheres[k].centre;
       subs_.centre[a] = particles.position[p] + arm;
       subs_.arm[a] = arm;
       if (check) moved2 = std::max(moved2, displacement2(a, subs_.centre[a]));

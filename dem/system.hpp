@@ -21,7 +21,7 @@ namespace shapeflow::dem {
 struct DemSettings {
   double time_step = 1e-5;
   Vec3 gravity = Vec3::Zero();
-  double skin = 0;                    // 0: a quarter of the smallest sub-sphere radius
+  double skin = 0;  // 0: a quarter of the smallest particle's volume-equivalent radius
   double max_overlap_fraction = 0.5;  // of the smaller radius: beyond it the run stops
 };
 

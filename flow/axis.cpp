@@ -7,7 +7,8 @@
 
 namespace shapeflow::flow {
 
-Axis::Axis(std::vector<double> faces, bool periodic) : faces_(std::move(faces)), periodic_(periodic) {
+Axis::Axis(std::vector<double> faces, bool periodic)
+    : faces_(std::move(faces)), periodic_(periodic) {
   if (faces_.size() < 2) throw Error("a grid axis needs at least one cell");
   for (std::size_t i = 1; i < faces_.size(); ++i)
     if (!(faces_[i] > faces_[i - 1])) throw Error("grid faces must increase");
@@ -16,7 +17,8 @@ Axis::Axis(std::vector<double> faces, bool periodic) : faces_(std::move(faces)),
 }
 
 Axis Axis::uniform(double lower, double upper, int cells, bool periodic) {
-  if (cells < 1 || !(upper > lower)) throw Error("a uniform axis needs cells >= 1 and upper > lower");
+  if (cells < 1 || !(upper > lower))
+    throw Error("a uniform axis needs cells >= 1 and upper > lower");
   std::vector<double> f(cells + 1);
   for (int i = 0; i <= cells; ++i) f[i] = lower + (upper - lower) * i / cells;
   f.back() = upper;
@@ -47,8 +49,9 @@ Axis Axis::stretched(double lower, double upper, double block_lower, double bloc
                      double ratio) {
   if (!(lower <= block_lower && block_lower < block_upper && block_upper <= upper) || !(h > 0) ||
       !(ratio >= 1))
-    throw Error("a stretched axis needs lower <= block_lower < block_upper <= upper, h > 0 and "
-                "ratio >= 1");
+    throw Error(
+        "a stretched axis needs lower <= block_lower < block_upper <= upper, h > 0 and "
+        "ratio >= 1");
   const int block = std::max(1, int(std::lround((block_upper - block_lower) / h)));
   const double hb = (block_upper - block_lower) / block;
   std::vector<double> f;
@@ -76,7 +79,8 @@ double Axis::centre_wrapped(int i) const {
   const int n = cells();
   if (i >= 0 && i < n) return centre(i);
   if (!periodic_) {  // ghost cells mirrored about the boundary face
-    return i < 0 ? lower() - (centre(-i - 1) - lower()) : upper() + (upper() - centre(2 * n - 1 - i));
+    return i < 0 ? lower() - (centre(-i - 1) - lower())
+                 : upper() + (upper() - centre(2 * n - 1 - i));
   }
   const int wraps = int(std::floor(double(i) / n));
   return centre(i - wraps * n) + wraps * length();
@@ -84,7 +88,8 @@ double Axis::centre_wrapped(int i) const {
 
 double Axis::largest_growth() const {
   double g = 1;
-  for (int i = 1; i < cells(); ++i) g = std::max({g, width(i) / width(i - 1), width(i - 1) / width(i)});
+  for (int i = 1; i < cells(); ++i)
+    g = std::max({g, width(i) / width(i - 1), width(i - 1) / width(i)});
   return g;
 }
 

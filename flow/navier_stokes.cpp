@@ -52,8 +52,9 @@ SolveReport solve(KSP ksp, Vec rhs, Vec solution, const char* what, long step) {
     std::snprintf(residual, sizeof residual, "%.3e", report.residual);
     std::string hint;
     if (reason == KSP_DIVERGED_INDEFINITE_PC)
-      hint = "; at a tolerance near rounding the AMG preconditioner of the singular pressure "
-             "system loses symmetry: loosen -poisson_ksp_rtol";
+      hint =
+          "; at a tolerance near rounding the AMG preconditioner of the singular pressure "
+          "system loses symmetry: loosen -poisson_ksp_rtol";
     throw Error(std::string("step ") + std::to_string(step) + ": the " + what +
                 " solve diverged (" + KSPConvergedReasons[reason] + ") after " +
                 std::to_string(iterations) + " iterations, residual " + residual + hint);
@@ -76,8 +77,8 @@ NavierStokes::NavierStokes(const StaggeredGrid& grid, const FlowSettings& settin
   for (int d = 0; d < 3; ++d)
     type[d] = grid_.periodic(d) ? DM_BOUNDARY_PERIODIC : DM_BOUNDARY_GHOSTED;
   PETSC_CHECK(DMDACreate3d(grid_.comm(), type[0], type[1], type[2], DMDA_STENCIL_STAR,
-                           grid_.cells(0), grid_.cells(1), grid_.cells(2), px, py, pz, 1, 1, lx,
-                           ly, lz, matrix_dm_.out()));
+                           grid_.cells(0), grid_.cells(1), grid_.cells(2), px, py, pz, 1, 1, lx, ly,
+                           lz, matrix_dm_.out()));
   PETSC_CHECK(DMSetUp(matrix_dm_));
 
   for (int c = 0; c < 3; ++c) {
@@ -136,10 +137,9 @@ void NavierStokes::set_velocity(const std::function<Vec3(const Vec3&)>& velocity
   for (int c = 0; c < 3; ++c) {
     OwnedField u(grid_.dm(), velocity_[c]);
     for_owned(grid_, [&](const std::array<int, 3>& n) {
-      u(n[0], n[1], n[2]) =
-          grid_.boundary_face(c, n[c])
-              ? grid_.boundaries().side[c][n[c] == 0 ? 0 : 1].velocity(c)
-              : velocity(grid_.position(c, n[0], n[1], n[2]))(c);
+      u(n[0], n[1], n[2]) = grid_.boundary_face(c, n[c])
+                                ? grid_.boundaries().side[c][n[c] == 0 ? 0 : 1].velocity(c)
+                                : velocity(grid_.position(c, n[0], n[1], n[2]))(c);
     });
   }
   assemble_momentum_matrices();
@@ -171,8 +171,8 @@ void NavierStokes::assemble_momentum_matrices() {
         known(n[0], n[1], n[2]) = 0;
         if (grid_.boundary_face(c, n[c])) {
           const double diagonal = r.volume / dt;
-          PETSC_CHECK(MatSetValuesStencil(momentum_[c], 1, &row, 1, &row, &diagonal,
-                                          INSERT_VALUES));
+          PETSC_CHECK(
+              MatSetValuesStencil(momentum_[c], 1, &row, 1, &row, &diagonal, INSERT_VALUES));
           return;
         }
         MatStencil columns[10];
@@ -214,8 +214,8 @@ void NavierStokes::assemble_poisson_matrix() {
     double values[10];
     for (int e = 0; e < r.size; ++e) {
       const auto& entry = r.entries[e];
-      columns[e] = MatStencil{n[2] + entry.offset[2], n[1] + entry.offset[1],
-                              n[0] + entry.offset[0], 0};
+      columns[e] =
+          MatStencil{n[2] + entry.offset[2], n[1] + entry.offset[1], n[0] + entry.offset[0], 0};
       values[e] = -entry.weight;
     }
     PETSC_CHECK(
@@ -263,8 +263,7 @@ void NavierStokes::predict() {
       old(n[0], n[1], n[2]) = N;
       const double grad_p = (p.at(n) - p.at(shifted(n, c, -1))) / grid_.control_width(c, c, n[c]);
       rhs(n[0], n[1], n[2]) = 2 * V / dt * un - mu(n[0], n[1], n[2]) + known(n[0], n[1], n[2]) -
-                              (1.5 * N - 0.5 * previous) - V * grad_p +
-                              V * settings_.body_force(c);
+                              (1.5 * N - 0.5 * previous) - V * grad_p + V * settings_.body_force(c);
     });
   }
   for (int c = 0; c < 3; ++c)
@@ -285,8 +284,8 @@ void NavierStokes::project() {
       for (int d = 0; d < 3; ++d) volume *= grid_.axis(d).width_wrapped(n[d]);
       double flux = 0;
       for (int d = 0; d < 3; ++d)
-        flux += volume / grid_.axis(d).width_wrapped(n[d]) *
-                (u[d]->at(shifted(n, d, 1)) - u[d]->at(n));
+        flux +=
+            volume / grid_.axis(d).width_wrapped(n[d]) * (u[d]->at(shifted(n, d, 1)) - u[d]->at(n));
       rhs(n[0], n[1], n[2]) = -flux / dt;
     });
   }

@@ -20,11 +20,11 @@ namespace shapeflow {
               ") at " + file + ":" + std::to_string(line));
 }
 
-#define PETSC_CHECK(...)                                                          \
-  do {                                                                            \
-    const PetscErrorCode petsc_code_ = (__VA_ARGS__);                             \
-    if (PetscUnlikely(petsc_code_))                                               \
-      ::shapeflow::petsc_failed(petsc_code_, #__VA_ARGS__, __FILE__, __LINE__);   \
+#define PETSC_CHECK(...)                                                        \
+  do {                                                                          \
+    const PetscErrorCode petsc_code_ = (__VA_ARGS__);                           \
+    if (PetscUnlikely(petsc_code_))                                             \
+      ::shapeflow::petsc_failed(petsc_code_, #__VA_ARGS__, __FILE__, __LINE__); \
   } while (0)
 
 // A PETSc object with its destroy function: move-only, destroyed once.

@@ -34,10 +34,10 @@ inline StaggeredGrid channel(MPI_Comm comm, int ny, double height, double wall_s
   Boundaries b = Boundaries::all_periodic();
   b.side[1][0] = {BoundaryKind::wall, Vec3::Zero()};
   b.side[1][1] = {BoundaryKind::wall, Vec3(wall_speed, 0, 0)};
-  return StaggeredGrid(comm,
-                       {Axis::uniform(0, 1, 4, true), Axis::uniform(0, height, ny),
-                        Axis::uniform(0, 1, 4, true)},
-                       b);
+  return StaggeredGrid(
+      comm,
+      {Axis::uniform(0, 1, 4, true), Axis::uniform(0, height, ny), Axis::uniform(0, 1, 4, true)},
+      b);
 }
 
 }  // namespace shapeflow::flow::test

@@ -80,8 +80,8 @@ TEST_F(FlowTest, PoiseuilleIsExactOnTheGrid) {
   auto exact = [&](const Vec3& x) { return Vec3(G / (2 * nu) * x.y() * (H - x.y()), 0, 0); };
   const StaggeredGrid grid = test::channel(PETSC_COMM_SELF, 12, H);
   const double h = H / 12;
-  NavierStokes flow(grid, {.viscosity = nu, .time_step = 10 * h * h / nu,
-                           .body_force = Vec3(G, 0, 0)});
+  NavierStokes flow(grid,
+                    {.viscosity = nu, .time_step = 10 * h * h / nu, .body_force = Vec3(G, 0, 0)});
   for (int s = 0; s < 400; ++s) flow.step();
   const double peak = G / (8 * nu) * H * H;
   const double error = flow.largest_error(exact) / peak;

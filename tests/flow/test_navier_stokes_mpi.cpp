@@ -78,10 +78,9 @@ class FlowMpiTest : public ::testing::Test {
 
 TEST_F(FlowMpiTest, TaylorGreenIsTheSameOnOneAndTwoRanks) {
   const test::TaylorGreen tg{0.1};
-  const double d = largest_difference(
-      [](MPI_Comm comm) { return test::periodic_box(comm, 24, 6); },
-      {.viscosity = tg.nu, .time_step = 0.1}, [&](const Vec3& x) { return tg.velocity(x, 0); },
-      10);
+  const double d = largest_difference([](MPI_Comm comm) { return test::periodic_box(comm, 24, 6); },
+                                      {.viscosity = tg.nu, .time_step = 0.1},
+                                      [&](const Vec3& x) { return tg.velocity(x, 0); }, 10);
   if (Runtime::rank() == 0) std::printf("Taylor-Green, 1 vs 2 ranks: largest difference %.2e\n", d);
   EXPECT_LT(d, 1e-9);
 }
@@ -97,8 +96,8 @@ TEST_F(FlowMpiTest, DisturbedChannelIsTheSameOnOneAndTwoRanks) {
         b.side[2][0] = {BoundaryKind::slip, Vec3::Zero()};
         b.side[2][1] = {BoundaryKind::slip, Vec3::Zero()};
         return StaggeredGrid(comm,
-                             {Axis::uniform(0, 2, 12, true), Axis::stretched(0, 1, 0.2, 0.8, 0.1, 1.2),
-                              Axis::uniform(0, 1, 8)},
+                             {Axis::uniform(0, 2, 12, true),
+                              Axis::stretched(0, 1, 0.2, 0.8, 0.1, 1.2), Axis::uniform(0, 1, 8)},
                              b);
       },
       {.viscosity = 0.01, .time_step = 0.05, .body_force = Vec3(1e-3, 0, 0)},
