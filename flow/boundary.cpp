@@ -32,9 +32,10 @@ void Boundaries::validate() const {
                        ": periodic must be set on both sides of a direction");
     for (int s = 0; s < 2; ++s) {
       const auto& b = side[d][s];
-      if ((b.kind == BoundaryKind::wall || b.kind == BoundaryKind::slip) && b.velocity(d) != 0)
+      if ((b.kind == BoundaryKind::wall || b.kind == BoundaryKind::slip) &&
+          (b.velocity(d) != 0 || b.profile))
         throw InputError(std::string("boundary ") + axis[d] + (s ? "_upper" : "_lower") +
-                         ": a wall or slip side cannot move along its normal");
+                         ": a wall or slip side cannot move along its normal (nor take a profile)");
     }
   }
 }

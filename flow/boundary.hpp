@@ -11,6 +11,7 @@
 // a tangential velocity lives half a cell inside and sees the side as a Dirichlet value (wall,
 // inflow) or a zero gradient (slip, outflow).
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,24 @@ std::string name_of(BoundaryKind kind);
 struct BoundaryCondition {
   BoundaryKind kind = BoundaryKind::wall;
   Vec3 velocity = Vec3::Zero();  // wall velocity or inflow velocity
+  // A profiled inflow (or wall velocity) as a function of the position on the side; it replaces
+  // `velocity` where set.
+  std::function<Vec3(const Vec3&)> profile;
+
+  Vec3 value_at(const Vec3& x) const { return profile ? profile(x) : velocity; }
+
+  static BoundaryCondition wall(const Vec3& v = Vec3::Zero()) {
+    return {BoundaryKind::wall, v, {}};
+  }
+  static BoundaryCondition slip() { return {BoundaryKind::slip, Vec3::Zero(), {}}; }
+  static BoundaryCondition inflow(const Vec3& v) { return {BoundaryKind::inflow, v, {}}; }
+  static BoundaryCondition inflow(std::function<Vec3(const Vec3&)> profile) {
+    return {BoundaryKind::inflow, Vec3::Zero(), std::move(profile)};
+  }
+  // `initial`: the normal velocity the outflow starts from.
+  static BoundaryCondition outflow(const Vec3& initial) {
+    return {BoundaryKind::outflow, initial, {}};
+  }
 
   // Whether a tangential velocity takes the side's value (else its gradient vanishes).
   bool tangential_dirichlet() const {
@@ -39,8 +58,8 @@ struct Boundaries {
   std::array<std::array<BoundaryCondition, 2>, 3> side;
 
   bool periodic(int d) const { return side[d][0].kind == BoundaryKind::periodic; }
-  // The normal velocity prescribed on a side (outflow: its initial value, the inflow speed).
-  double normal_velocity(int d, int s) const { return side[d][s].velocity(d); }
+  // The normal velocity prescribed on a side at x (outflow: its initial value).
+  double normal_velocity(int d, int s, const Vec3& x) const { return side[d][s].value_at(x)(d); }
   // Throws if a direction is periodic on one side only, or a wall moves through itself.
   void validate() const;
 

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+
+#include "core/runtime/runtime.hpp"
 
 #include "flow/convection.hpp"
 #include "flow/field_access.hpp"
@@ -90,6 +93,27 @@ NavierStokes::NavierStokes(const StaggeredGrid& grid, const FlowSettings& settin
     PETSC_CHECK(DMCreateGlobalVector(grid_.dm(), v->out()));
   PETSC_CHECK(VecSet(pressure_, 0.0));
   PETSC_CHECK(VecSet(phi_, 0.0));
+  const IndexRange& g = grid_.ghosted();
+  for (int d = 0; d < 3; ++d) {
+    if (grid_.periodic(d)) continue;
+    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+    for (int side = 0; side < 2; ++side) {
+      SideValues& v = side_normal_[d][side];
+      v.begin = {g.begin[e1], g.begin[e2]};
+      v.size = {g.size(e1), g.size(e2)};
+      v.values.resize(std::size_t(v.size[0]) * v.size[1]);
+      for (int a = v.begin[0]; a < v.begin[0] + v.size[0]; ++a)
+        for (int b = v.begin[1]; b < v.begin[1] + v.size[1]; ++b) {
+          std::array<int, 3> at{};
+          at[d] = side == 0 ? 0 : grid_.cells(d);
+          at[e1] = a;
+          at[e2] = b;
+          v.at(a, b) =
+              grid_.boundaries().normal_velocity(d, side, grid_.position(d, at[0], at[1], at[2]));
+        }
+      has_outflow_ |= grid_.boundaries().side[d][side].kind == BoundaryKind::outflow;
+    }
+  }
   set_velocity([](const Vec3&) { return Vec3::Zero(); });
   assemble_poisson_matrix();
 }
@@ -114,19 +138,19 @@ void NavierStokes::fill_boundary_ghosts(int c, LocalField& field) const {
             at[d] = x;
             double value;
             if (c == d) {
-              value = bc.velocity(d);
+              value = side_normal_[d][s].at(a, b);
             } else if (c == pressure || !bc.tangential_dirichlet()) {
               std::array<int, 3> inside = at;
               inside[d] = s == 0 ? 0 : n - 1;
               value = field.at(inside);
             } else {
-              value = bc.velocity(c);
+              value = bc.value_at(grid_.position(c, at[0], at[1], at[2]))(c);
             }
             field(at[0], at[1], at[2]) = value;
           }
           if (c == d && s == 0) {  // the owned lower boundary face
             at[d] = 0;
-            field(at[0], at[1], at[2]) = bc.velocity(d);
+            field(at[0], at[1], at[2]) = side_normal_[d][s].at(a, b);
           }
         }
     }
@@ -231,10 +255,157 @@ void NavierStokes::assemble_poisson_matrix() {
 }
 
 void NavierStokes::step() {
+  if (has_outflow_) advance_outflow();
   predict();
   project();
   time_ += settings_.time_step;
   ++steps_;
+  check_stability();
+}
+
+double NavierStokes::courant_number(Vec3* where) const {
+  struct {
+    double value;
+    int rank;
+  } local{0, Runtime::rank(grid_.comm())}, largest{};
+  Vec3 at = Vec3::Zero();
+  for (int c = 0; c < 3; ++c) {
+    OwnedField u(grid_.dm(), velocity_[c]);
+    for_owned(grid_, [&](const std::array<int, 3>& n) {
+      const double v = u(n[0], n[1], n[2]);
+      // A NaN counts as an infinite Courant number, so that it is found and located too.
+      const double courant =
+          std::isfinite(v) ? std::abs(v) * settings_.time_step /
+                                 grid_.axis(c).width_wrapped(std::min(n[c], grid_.cells(c) - 1))
+                           : std::numeric_limits<double>::infinity();
+      if (courant > local.value) {
+        local.value = courant;
+        at = grid_.position(c, n[0], n[1], n[2]);
+      }
+    });
+  }
+  MPI_Allreduce(&local, &largest, 1, MPI_DOUBLE_INT, MPI_MAXLOC, grid_.comm());
+  if (where) {
+    *where = at;
+    MPI_Bcast(where->data(), 3, MPI_DOUBLE, largest.rank, grid_.comm());
+  }
+  return largest.value;
+}
+
+// Collective: every rank stops with the same message.
+void NavierStokes::check_stability() const {
+  Vec3 where;
+  const double courant = courant_number(&where);
+  if (courant <= settings_.courant_limit) return;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "step %ld (t = %.6g): %s at (%.4g, %.4g, %.4g); the flow is unstable: reduce the "
+                "time step (Courant number below 0.5) or refine the grid",
+                steps_, time_,
+                std::isfinite(courant) ? ("Courant number " + std::to_string(courant)).c_str()
+                                       : "a velocity is not finite",
+                where.x(), where.y(), where.z());
+  throw Error(text);
+}
+
+// The convective condition d(u)/dt + U_c d(u)/dn = 0 on outflow sides (U_c: their mean outward
+// velocity), then one uniform correction of the outflow so that as much leaves as enters (the
+// compatibility condition of the pressure equation).
+void NavierStokes::advance_outflow() {
+  const double dt = settings_.time_step;
+  const IndexRange& o = grid_.owned();
+  auto outward = [](int side) { return side == 0 ? -1.0 : 1.0; };
+  auto kind = [&](int d, int side) { return grid_.boundaries().side[d][side].kind; };
+  auto touches = [&](int d, int side) {
+    return side == 0 ? o.begin[d] == 0 : o.end[d] == grid_.cells(d);
+  };
+  auto area = [&](int d, int a, int b) {
+    return grid_.axis((d + 1) % 3).width_wrapped(a) * grid_.axis((d + 2) % 3).width_wrapped(b);
+  };
+  // Net outward flux and outflow area over the owned faces of every side.
+  auto fluxes = [&](double& net, double& outflow_area, double& outflow_flux) {
+    double local[3] = {0, 0, 0};
+    for (int d = 0; d < 3; ++d) {
+      if (grid_.periodic(d)) continue;
+      const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+      for (int side = 0; side < 2; ++side) {
+        if (!touches(d, side)) continue;
+        for (int a = o.begin[e1]; a < o.end[e1]; ++a)
+          for (int b = o.begin[e2]; b < o.end[e2]; ++b) {
+            const double q = outward(side) * side_normal_[d][side].at(a, b) * area(d, a, b);
+            local[0] += q;
+            if (kind(d, side) == BoundaryKind::outflow) {
+              local[1] += area(d, a, b);
+              local[2] += q;
+            }
+          }
+      }
+    }
+    double all[3];
+    MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_SUM, grid_.comm());
+    net = all[0];
+    outflow_area = all[1];
+    outflow_flux = all[2];
+  };
+  double net, outflow_area, outflow_flux;
+  fluxes(net, outflow_area, outflow_flux);
+  const double convective = std::max(outflow_flux / outflow_area, 0.0);
+  const IndexRange& g = grid_.ghosted();
+  for (int d = 0; d < 3; ++d)
+    for (int side = 0; side < 2; ++side) {
+      if (grid_.periodic(d) || kind(d, side) != BoundaryKind::outflow || !touches(d, side))
+        continue;
+      LocalField u(grid_.dm(), velocity_[d]);
+      fill_boundary_ghosts(d, u);
+      const int e1 = (d + 1) % 3, e2 = (d + 2) % 3, n = grid_.cells(d);
+      const int inner = side == 0 ? 1 : n - 1;
+      const double spacing = grid_.axis(d).width(side == 0 ? 0 : n - 1);
+      for (int a = g.begin[e1]; a < g.end[e1]; ++a)
+        for (int b = g.begin[e2]; b < g.end[e2]; ++b) {
+          std::array<int, 3> at{};
+          at[d] = inner;
+          at[e1] = a;
+          at[e2] = b;
+          double& ub = side_normal_[d][side].at(a, b);
+          ub -= dt * convective * (ub - u.at(at)) / spacing;  // upwind along the outward normal
+        }
+    }
+  fluxes(net, outflow_area, outflow_flux);
+  const double correction = -net / outflow_area;  // outward velocity added on every outflow face
+  for (int d = 0; d < 3; ++d)
+    for (int side = 0; side < 2; ++side) {
+      if (grid_.periodic(d) || kind(d, side) != BoundaryKind::outflow) continue;
+      for (double& v : side_normal_[d][side].values) v += outward(side) * correction;
+      update_known_next_to(d, side);
+    }
+}
+
+// The known part (nu times the weights of prescribed values) of the rows next to side `side` of
+// direction d, after its boundary values changed.
+void NavierStokes::update_known_next_to(int d, int side) {
+  const IndexRange& o = grid_.owned();
+  const int n = grid_.cells(d);
+  const int plane = side == 0 ? 1 : n - 1;
+  if (plane < o.begin[d] || plane >= o.end[d]) return;
+  LocalField u(grid_.dm(), velocity_[d]);
+  fill_boundary_ghosts(d, u);
+  OwnedField known(grid_.dm(), known_[d]);
+  const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+  for (int a = o.begin[e1]; a < o.end[e1]; ++a)
+    for (int b = o.begin[e2]; b < o.end[e2]; ++b) {
+      std::array<int, 3> at{};
+      at[d] = plane;
+      at[e1] = a;
+      at[e2] = b;
+      const StencilRow r = laplacian_row(grid_, d, at);
+      double sum = 0;
+      for (int e = 0; e < r.size; ++e)
+        if (r.entries[e].known)
+          sum += r.entries[e].weight *
+                 u.at({at[0] + r.entries[e].offset[0], at[1] + r.entries[e].offset[1],
+                       at[2] + r.entries[e].offset[2]});
+      known(at[0], at[1], at[2]) = settings_.viscosity * sum;
+    }
 }
 
 // rhs = (V/dt) u^n - (3/2 N^n - 1/2 N^(n-1)) + nu/2 (L u^n + b) + nu/2 b - V grad p^n + V f,

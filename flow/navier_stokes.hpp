@@ -22,6 +22,9 @@ struct FlowSettings {
   double viscosity = 1.0;  // kinematic, m^2/s
   double time_step = 1e-3;
   Vec3 body_force = Vec3::Zero();  // acceleration, e.g. a mean pressure gradient over rho
+  // Beyond this Courant number (|u| dt / h) after a step the run stops as unstable: AB2 with
+  // central differences is stable to about 0.5; a flow that exceeds 2 is blowing up.
+  double courant_limit = 2.0;
 };
 
 struct SolveReport {
@@ -49,12 +52,17 @@ class NavierStokes {
 
   // The largest |div u| over the cells, and the kinetic energy 1/2 sum u^2 V (per unit density).
   double largest_divergence() const;
+  // The largest |u_c| dt / h_c over the unknowns, and where it is.
+  double courant_number(Vec3* where = nullptr) const;
   double kinetic_energy() const;
   // The largest |u_c - exact_c| over the unknowns of all components (for tests).
   double largest_error(const std::function<Vec3(const Vec3&)>& exact) const;
 
  private:
   void fill_boundary_ghosts(int c, class LocalField& field) const;
+  void advance_outflow();
+  void check_stability() const;
+  void update_known_next_to(int d, int side);
   void assemble_momentum_matrices();
   void assemble_poisson_matrix();
   void predict();
@@ -70,6 +78,16 @@ class NavierStokes {
   PetscMatHandle poisson_matrix_;
   std::array<PetscKspHandle, 3> momentum_solver_;
   PetscKspHandle poisson_solver_;
+  // The normal velocity on each non-periodic side, over this rank's ghosted range across the
+  // side: prescribed, or evolving by the convective outflow condition.
+  struct SideValues {
+    std::array<int, 2> begin{}, size{};
+    std::vector<double> values;
+    double& at(int a, int b) { return values[(a - begin[0]) * size[1] + (b - begin[1])]; }
+    double at(int a, int b) const { return values[(a - begin[0]) * size[1] + (b - begin[1])]; }
+  };
+  std::array<std::array<SideValues, 2>, 3> side_normal_;
+  bool has_outflow_ = false;
   SolveReport poisson_;
   std::array<SolveReport, 3> velocity_reports_;
   double time_ = 0;

@@ -32,8 +32,8 @@ inline StaggeredGrid periodic_box(MPI_Comm comm, int n, int nz = 4) {
 // Walls at y = 0 and y = height (the upper one moving at wall_speed along x), periodic in x, z.
 inline StaggeredGrid channel(MPI_Comm comm, int ny, double height, double wall_speed = 0) {
   Boundaries b = Boundaries::all_periodic();
-  b.side[1][0] = {BoundaryKind::wall, Vec3::Zero()};
-  b.side[1][1] = {BoundaryKind::wall, Vec3(wall_speed, 0, 0)};
+  b.side[1][0] = BoundaryCondition::wall();
+  b.side[1][1] = BoundaryCondition::wall(Vec3(wall_speed, 0, 0));
   return StaggeredGrid(
       comm,
       {Axis::uniform(0, 1, 4, true), Axis::uniform(0, height, ny), Axis::uniform(0, 1, 4, true)},

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "flow/field_access.hpp"
 #include "flow_fixtures.hpp"
 
 namespace shapeflow::flow {
@@ -102,6 +103,64 @@ TEST_F(FlowTest, CouetteIsExactOnTheGrid) {
       flow.largest_error([&](const Vec3& x) { return Vec3(U * x.y() / H, 0, 0); }) / U;
   std::printf("Couette from rest after 400 steps: largest error / wall speed %.2e\n", error);
   EXPECT_LT(error, 1e-9);
+}
+
+// A developed Poiseuille profile let in at x = 0 and out through a convective outflow at x = L,
+// from a fluid at rest: the channel fills with the same profile and a uniform pressure gradient
+// -12 nu U_mean / H^2, exact on the grid (the profile is quadratic, the outflow has nothing to
+// convect). The outflow correction keeps the mass balance to rounding.
+TEST_F(FlowTest, InflowAndOutflowCarryPoiseuilleThrough) {
+  const double nu = 0.05, H = 1.0, U = 0.3;  // U: the mean velocity
+  auto profile = [&](const Vec3& x) { return Vec3(6 * U * x.y() * (H - x.y()) / (H * H), 0, 0); };
+  Boundaries b = Boundaries::all_periodic();
+  b.side[0][0] = BoundaryCondition::inflow(profile);
+  b.side[0][1] = BoundaryCondition::outflow(Vec3(U, 0, 0));
+  b.side[1][0] = BoundaryCondition::wall();
+  b.side[1][1] = BoundaryCondition::wall();
+  const StaggeredGrid grid(
+      PETSC_COMM_SELF,
+      {Axis::uniform(0, 3, 24), Axis::uniform(0, H, 10), Axis::uniform(0, 0.5, 4, true)}, b);
+  NavierStokes flow(grid, {.viscosity = nu, .time_step = 0.4 * 0.125 / (1.5 * U)});
+  for (int s = 0; s < 700; ++s) flow.step();
+  const double error = flow.largest_error(profile) / (1.5 * U);
+  std::printf("Poiseuille through inflow and outflow: largest error / peak %.2e, |div u| %.1e\n",
+              error, flow.largest_divergence());
+  EXPECT_LT(error, 1e-8);
+  EXPECT_LT(flow.largest_divergence(), 1e-10);
+  OwnedField p(grid.dm(), flow.pressure_field());
+  const double gradient =
+      (p(20, 5, 2) - p(4, 5, 2)) / (grid.axis(0).centre(20) - grid.axis(0).centre(4));
+  const double expected = -12 * nu * U / (H * H);
+  std::printf("pressure gradient %.6e, expected %.6e\n", gradient, expected);
+  EXPECT_NEAR(gradient / expected, 1.0, 1e-8);
+}
+
+// Convection far beyond its stability limit (Courant number 20) grows rounding errors until the
+// run stops, naming the step, the place and the cause, before any NaN reaches a solver.
+TEST_F(FlowTest, UnstableRunStopsWithStepPlaceAndCause) {
+  const StaggeredGrid grid = test::channel(PETSC_COMM_SELF, 10, 1.0, 0.2);
+  NavierStokes flow(grid, {.viscosity = 0.01, .time_step = 10});
+  try {
+    for (int s = 0; s < 400; ++s) flow.step();
+    FAIL() << "the unstable run did not stop";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    std::printf("%s\n", what.c_str());
+    EXPECT_NE(what.find("step "), std::string::npos);
+    EXPECT_NE(what.find(" at ("), std::string::npos);
+    EXPECT_NE(what.find("unstable"), std::string::npos);
+  }
+}
+
+TEST(Boundaries, RefuseOneSidedPeriodicityAndMovingWallNormals) {
+  Boundaries b = Boundaries::all_periodic();
+  b.side[0][1] = BoundaryCondition::wall();
+  EXPECT_THROW(b.validate(), InputError);
+  b = Boundaries::all_periodic();
+  b.side[1][0] = BoundaryCondition::wall(Vec3(0, 1, 0));
+  b.side[1][1] = BoundaryCondition::wall();
+  EXPECT_THROW(b.validate(), InputError);
+  EXPECT_THROW(boundary_kind("wal"), InputError);
 }
 
 }  // namespace

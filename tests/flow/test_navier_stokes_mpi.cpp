@@ -91,10 +91,10 @@ TEST_F(FlowMpiTest, DisturbedChannelIsTheSameOnOneAndTwoRanks) {
   const double d = largest_difference(
       [](MPI_Comm comm) {
         Boundaries b = Boundaries::all_periodic();
-        b.side[1][0] = {BoundaryKind::wall, Vec3::Zero()};
-        b.side[1][1] = {BoundaryKind::wall, Vec3(0.1, 0, 0)};
-        b.side[2][0] = {BoundaryKind::slip, Vec3::Zero()};
-        b.side[2][1] = {BoundaryKind::slip, Vec3::Zero()};
+        b.side[1][0] = BoundaryCondition::wall();
+        b.side[1][1] = BoundaryCondition::wall(Vec3(0.1, 0, 0));
+        b.side[2][0] = BoundaryCondition::slip();
+        b.side[2][1] = BoundaryCondition::slip();
         return StaggeredGrid(comm,
                              {Axis::uniform(0, 2, 12, true),
                               Axis::stretched(0, 1, 0.2, 0.8, 0.1, 1.2), Axis::uniform(0, 1, 8)},
