@@ -84,12 +84,23 @@ void NeighbourList::rebuild(const SubSpheres& s) {
   // the same list as the uninterrupted one.
   bool half = true;
   for (int k = 0; k < 3; ++k) half &= !(domain_.periodic[k] && cells(k) < 3);
-  auto add = [&](int a, int b) {
-    if (s.owner[a] == s.owner[b]) return;
-    const double cutoff = s.radius[a] + s.radius[b] + skin_;
-    const Vec3 d = any_periodic ? domain_.minimum_image(s.centre[a] - s.centre[b])
-                                : Vec3(s.centre[a] - s.centre[b]);
+  // The sub-spheres copied in cell order, so that the candidate loop reads memory in sequence.
+  std::vector<Vec3> binned_centre(s.size());
+  std::vector<double> binned_radius(s.size());
+  std::vector<int> binned_owner(s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    binned_centre[k] = s.centre[order[k]];
+    binned_radius[k] = s.radius[order[k]];
+    binned_owner[k] = s.owner[order[k]];
+  }
+  // Candidates ka (of sub-sphere a) and k in cell order.
+  auto add = [&](int ka, int k) {
+    if (binned_owner[ka] == binned_owner[k]) return;
+    const double cutoff = binned_radius[ka] + binned_radius[k] + skin_;
+    const Vec3 d = any_periodic ? domain_.minimum_image(binned_centre[ka] - binned_centre[k])
+                                : Vec3(binned_centre[ka] - binned_centre[k]);
     if (d.squaredNorm() >= cutoff * cutoff) return;
+    int a = order[ka], b = order[k];
     if (s.key[a] > s.key[b]) std::swap(a, b);
     pairs_.push_back({a, b, effective(s.radius[a], s.radius[b]), {}});
   };
@@ -120,15 +131,14 @@ void NeighbourList::rebuild(const SubSpheres& s) {
           neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
         }
         for (int ka = start[here]; ka < start[here + 1]; ++ka) {
-          const int a = order[ka];
           if (half) {
-            for (int k = ka + 1; k < start[here + 1]; ++k) add(a, order[k]);
+            for (int k = ka + 1; k < start[here + 1]; ++k) add(ka, k);
             for (int n : neighbours)
-              for (int k = start[n]; k < start[n + 1]; ++k) add(a, order[k]);
+              for (int k = start[n]; k < start[n + 1]; ++k) add(ka, k);
           } else {
             for (int n : neighbours)
               for (int k = start[n]; k < start[n + 1]; ++k)
-                if (order[k] > a) add(a, order[k]);
+                if (order[k] > order[ka]) add(ka, k);
           }
         }
       }
