@@ -258,8 +258,7 @@ void NavierStokes::step() {
   if (has_outflow_) advance_outflow();
   predict();
   project();
-  time_ += settings_.time_step;
-  ++steps_;
+  finish_step();
   check_stability();
 }
 

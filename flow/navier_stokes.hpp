@@ -35,11 +35,16 @@ struct SolveReport {
 class NavierStokes {
  public:
   NavierStokes(const StaggeredGrid& grid, const FlowSettings& settings);
+  virtual ~NavierStokes() = default;
+  NavierStokes(const NavierStokes&) = delete;
+  NavierStokes& operator=(const NavierStokes&) = delete;
 
   // Each component evaluated at its own nodes; boundary faces keep their prescribed values.
   void set_velocity(const std::function<Vec3(const Vec3&)>& velocity);
   void set_pressure(const std::function<double(const Vec3&)>& pressure);
-  void step();
+  // One time step: boundaries, predict, project. Solvers with body forces (ibm/) override it and
+  // add their forcing between the predictor and the projection.
+  virtual void step();
 
   Vec velocity(int c) const { return velocity_[c]; }
   Vec pressure_field() const { return pressure_; }
@@ -58,15 +63,22 @@ class NavierStokes {
   // The largest |u_c - exact_c| over the unknowns of all components (for tests).
   double largest_error(const std::function<Vec3(const Vec3&)>& exact) const;
 
- private:
+ protected:
   void fill_boundary_ghosts(int c, class LocalField& field) const;
   void advance_outflow();
+  void predict();
+  void project();
   void check_stability() const;
+  void finish_step() {
+    time_ += settings_.time_step;
+    ++steps_;
+  }
+  bool has_outflow() const { return has_outflow_; }
+
+ private:
   void update_known_next_to(int d, int side);
   void assemble_momentum_matrices();
   void assemble_poisson_matrix();
-  void predict();
-  void project();
 
   const StaggeredGrid& grid_;
   FlowSettings settings_;

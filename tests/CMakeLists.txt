@@ -38,6 +38,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(flow)
+add_subdirectory(ibm)
 add_subdirectory(dem)
 if(NOT SHAPEFLOW_UNIT_TESTS_ONLY)
   add_subdirectory(cli)

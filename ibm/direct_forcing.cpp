@@ -1,0 +1,134 @@
+#include "ibm/direct_forcing.hpp"
+
+#include <mpi.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "flow/field_access.hpp"
+
+namespace shapeflow::ibm {
+
+DirectForcing::DirectForcing(const flow::StaggeredGrid& grid, const flow::FlowSettings& flow,
+                             ImmersedBody body, const std::string& kernel,
+                             const ForcingSettings& forcing)
+    : flow::NavierStokes(grid, flow),
+      body_(std::move(body)),
+      kernel_(make_delta_kernel(kernel)),
+      forcing_(forcing),
+      coupling_(grid, *kernel_) {
+  if (forcing_.iterations < 1) throw InputError("ibm: at least one forcing iteration is needed");
+  if (!(forcing_.relaxation > 0 && forcing_.relaxation < 2))
+    throw InputError("ibm: the relaxation must lie in (0, 2), the stability range of the forcing");
+}
+
+void DirectForcing::locate() {
+  std::vector<Vec3> at(body_.size());
+  for (std::size_t l = 0; l < body_.size(); ++l) at[l] = body_.marker_position(l);
+  for (int c = 0; c < 3; ++c) {
+    coupling_.locate(c, at);
+    if (forcing_.self_scaling) {
+      const std::vector<double> sigma = coupling_.overlap(c);
+      scale_[c].resize(sigma.size());
+      for (std::size_t l = 0; l < sigma.size(); ++l) {
+        if (!(sigma[l] > 0))
+          throw Error("ibm: marker " + std::to_string(l) + " touches no grid node of component " +
+                      std::to_string(c) + " (outside the grid?)");
+        scale_[c][l] = forcing_.relaxation / sigma[l];
+      }
+    } else {
+      const double h = grid().axis(0).smallest_width();
+      scale_[c].assign(body_.size(), forcing_.fixed_volume > 0 ? forcing_.fixed_volume : h * h * h);
+    }
+  }
+  located_ = true;
+}
+
+void DirectForcing::force() {
+  if (!located_) locate();
+  const double dt = settings().time_step;
+  Vec3 momentum = Vec3::Zero(), angular = Vec3::Zero();
+  slip_after_forcing_ = 0;
+  for (int c = 0; c < 3; ++c) {
+    std::vector<double> target(body_.size()), amount(body_.size());
+    for (std::size_t l = 0; l < body_.size(); ++l) target[l] = body_.marker_velocity(l)(c);
+    for (int pass = 0; pass <= forcing_.iterations; ++pass) {
+      const std::vector<double> u = coupling_.interpolate(c, velocity(c));
+      if (pass == forcing_.iterations) {  // the slip the passes left
+        for (std::size_t l = 0; l < u.size(); ++l)
+          slip_after_forcing_ = std::max(slip_after_forcing_, std::abs(target[l] - u[l]));
+        break;
+      }
+      for (std::size_t l = 0; l < u.size(); ++l) {
+        amount[l] = scale_[c][l] * (target[l] - u[l]);  // dt G_l
+        momentum(c) += amount[l] / dt;
+        Vec3 unit = Vec3::Zero();
+        unit(c) = amount[l] / dt;
+        angular += body_.arm(l).cross(unit);
+      }
+      coupling_.spread(c, amount, velocity(c));
+    }
+  }
+  // The momentum the forcing gave the fluid is taken from the body; add the change of the
+  // momentum of the fluid inside it.
+  Vec3 inside_angular;
+  const Vec3 inside = momentum_inside(&inside_angular);
+  loads_.force = -momentum;
+  loads_.torque = -angular;
+  if (have_inside_) {
+    loads_.force += (inside - inside_momentum_) / dt;
+    loads_.torque += (inside_angular - inside_angular_) / dt;
+  }
+  inside_momentum_ = inside;
+  inside_angular_ = inside_angular;
+  have_inside_ = true;
+}
+
+// sum over the nodes inside the body of u V (and of r x u V about the centre).
+Vec3 DirectForcing::momentum_inside(Vec3* angular) const {
+  double local[6] = {0, 0, 0, 0, 0, 0}, all[6];
+  const Vec3 reach = body_.shape->half_extent().norm() * Vec3::Ones();
+  const flow::IndexRange& o = grid().owned();
+  for (int c = 0; c < 3; ++c) {
+    const flow::OwnedField u(grid().dm(), velocity(c));
+    for (int k = o.begin[2]; k < o.end[2]; ++k)
+      for (int j = o.begin[1]; j < o.end[1]; ++j)
+        for (int i = o.begin[0]; i < o.end[0]; ++i) {
+          const Vec3 x = grid().position(c, i, j, k);
+          if (((x - body_.centre).cwiseAbs() - reach).maxCoeff() > 0 || !body_.contains(x))
+            continue;
+          double volume = 1;
+          const int n[3] = {i, j, k};
+          for (int d = 0; d < 3; ++d) volume *= grid().control_width(c, d, n[d]);
+          Vec3 m = Vec3::Zero();
+          m(c) = u(i, j, k) * volume;
+          local[c] += m(c);
+          const Vec3 r = (x - body_.centre).cross(m);
+          for (int d = 0; d < 3; ++d) local[3 + d] += r(d);
+        }
+  }
+  MPI_Allreduce(local, all, 6, MPI_DOUBLE, MPI_SUM, grid().comm());
+  *angular = Vec3(all[3], all[4], all[5]);
+  return {all[0], all[1], all[2]};
+}
+
+void DirectForcing::step() {
+  if (has_outflow()) advance_outflow();
+  predict();
+  force();
+  project();
+  finish_step();
+  check_stability();
+}
+
+double DirectForcing::slip() const {
+  double largest = 0;
+  for (int c = 0; c < 3; ++c) {
+    const std::vector<double> u = coupling_.interpolate(c, velocity(c));
+    for (std::size_t l = 0; l < u.size(); ++l)
+      largest = std::max(largest, std::abs(body_.marker_velocity(l)(c) - u[l]));
+  }
+  return largest;
+}
+
+}  // namespace shapeflow::ibm

@@ -1,0 +1,11 @@
+shapeflow_test(test_ibm_unit LABELS unit LIBRARIES shapeflow_ibm SOURCES
+  kernels/test_delta_kernels.cpp)
+
+shapeflow_test(test_ibm_coupling LABELS unit RANKS 1 LIBRARIES shapeflow_ibm SOURCES
+  test_marker_coupling.cpp)
+
+shapeflow_test(test_ibm_coupling_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_ibm SOURCES
+  test_marker_coupling.cpp)
+
+shapeflow_test(test_ibm_forcing LABELS unit RANKS 1 LIBRARIES shapeflow_ibm SOURCES
+  test_direct_forcing.cpp)
