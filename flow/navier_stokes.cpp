@@ -85,7 +85,8 @@ NavierStokes::NavierStokes(const StaggeredGrid& grid, const FlowSettings& settin
   PETSC_CHECK(DMSetUp(matrix_dm_));
 
   for (int c = 0; c < 3; ++c) {
-    for (auto* v : {&velocity_[c], &convection_old_[c], &known_[c], &volume_[c], &rhs_[c]})
+    for (auto* v :
+         {&velocity_[c], &convection_old_[c], &known_[c], &volume_[c], &rhs_[c], &explicit_[c]})
       PETSC_CHECK(DMCreateGlobalVector(grid_.dm(), v->out()));
     PETSC_CHECK(VecSet(velocity_[c], 0.0));
   }
@@ -436,8 +437,24 @@ void NavierStokes::predict() {
                               (1.5 * N - 0.5 * previous) - V * grad_p + V * settings_.body_force(c);
     });
   }
+  // The explicit predictor u~ = u^n + dt/V (all the right-hand side with the viscous term at
+  // u^n) = dt/V (rhs + V/dt u^n - M u^n), for forcing that must see this step's tendency.
+  for (int c = 0; c < 3; ++c) {
+    PETSC_CHECK(MatMult(momentum_[c], velocity_[c], work_));
+    PETSC_CHECK(VecWAXPY(explicit_[c], -1.0, work_, rhs_[c]));
+    PETSC_CHECK(VecPointwiseDivide(explicit_[c], explicit_[c], volume_[c]));
+    PETSC_CHECK(VecScale(explicit_[c], dt));
+    PETSC_CHECK(VecAXPY(explicit_[c], 1.0, velocity_[c]));
+  }
+  add_body_forcing();
   for (int c = 0; c < 3; ++c)
     velocity_reports_[c] = solve(momentum_solver_[c], rhs_[c], velocity_[c], "velocity", steps_);
+}
+
+void NavierStokes::add_forcing(int c, Vec velocity_increment) {
+  // rhs += V / dt * (the velocity the forcing adds over one step).
+  PETSC_CHECK(VecPointwiseMult(work_, velocity_increment, volume_[c]));
+  PETSC_CHECK(VecAXPY(rhs_[c], 1.0 / settings_.time_step, work_));
 }
 
 // -L phi = -V div(u*) / dt; then u = u* - dt grad(phi) on the faces that are not prescribed.
@@ -506,6 +523,20 @@ double NavierStokes::kinetic_energy() const {
   double all = 0;
   MPI_Allreduce(&sum, &all, 1, MPI_DOUBLE, MPI_SUM, grid_.comm());
   return all;
+}
+
+Vec3 NavierStokes::mean_velocity() const {
+  double local[4] = {0, 0, 0, 0}, all[4];
+  for (int c = 0; c < 3; ++c) {
+    OwnedField u(grid_.dm(), velocity_[c]), volume(grid_.dm(), volume_[c]);
+    for_owned(grid_, [&](const std::array<int, 3>& n) {
+      if (grid_.boundary_face(c, n[c])) return;
+      local[c] += u(n[0], n[1], n[2]) * volume(n[0], n[1], n[2]);
+    });
+  }
+  MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_SUM, grid_.comm());
+  const double total = grid_.axis(0).length() * grid_.axis(1).length() * grid_.axis(2).length();
+  return Vec3(all[0], all[1], all[2]) / total;
 }
 
 double NavierStokes::largest_error(const std::function<Vec3(const Vec3&)>& exact) const {

@@ -60,10 +60,20 @@ class NavierStokes {
   // The largest |u_c| dt / h_c over the unknowns, and where it is.
   double courant_number(Vec3* where = nullptr) const;
   double kinetic_energy() const;
+  // The volume average of each component over the domain (a bulk or superficial velocity).
+  Vec3 mean_velocity() const;
   // The largest |u_c - exact_c| over the unknowns of all components (for tests).
   double largest_error(const std::function<Vec3(const Vec3&)>& exact) const;
 
  protected:
+  // Between assembling the predictor and solving it: body forces (ibm/) read the explicit
+  // predictor u~ = u^n + dt (the step's tendency with the viscous term at u^n), which they may
+  // change as scratch, and add their forcing with add_forcing. The default adds nothing.
+  virtual void add_body_forcing() {}
+  Vec explicit_predictor(int c) const { return explicit_[c]; }
+  // Adds to component c's predictor the forcing that changes the velocity by
+  // `velocity_increment` over one step.
+  void add_forcing(int c, Vec velocity_increment);
   void fill_boundary_ghosts(int c, class LocalField& field) const;
   void advance_outflow();
   void predict();
@@ -84,7 +94,7 @@ class NavierStokes {
   FlowSettings settings_;
   PetscDmHandle matrix_dm_;  // a star stencil of width 1 on the same layout, for the matrices
   std::array<PetscVecHandle, 3> velocity_, convection_old_, known_, volume_;
-  std::array<PetscVecHandle, 3> rhs_;
+  std::array<PetscVecHandle, 3> rhs_, explicit_;
   PetscVecHandle pressure_, phi_, work_, poisson_rhs_;
   std::array<PetscMatHandle, 3> momentum_;
   PetscMatHandle poisson_matrix_;

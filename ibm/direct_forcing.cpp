@@ -44,16 +44,23 @@ void DirectForcing::locate() {
   located_ = true;
 }
 
-void DirectForcing::force() {
+// The passes act on the explicit predictor u~ (Uhlmann 2005; Kempe & Froehlich 2012): the
+// forcing that brings u~ to the body velocity at the markers goes into the implicit viscous
+// solve, so that at a steady state the no-slip condition holds whatever the time step (forcing
+// the solved u* instead leaves an error of order dt nu / h^2 in the stresses).
+void DirectForcing::add_body_forcing() {
   if (!located_) locate();
   const double dt = settings().time_step;
   Vec3 momentum = Vec3::Zero(), angular = Vec3::Zero();
   slip_after_forcing_ = 0;
+  if (!increment_) PETSC_CHECK(DMCreateGlobalVector(grid().dm(), increment_.out()));
   for (int c = 0; c < 3; ++c) {
+    Vec predictor = explicit_predictor(c);
+    PETSC_CHECK(VecSet(increment_, 0.0));
     std::vector<double> target(body_.size()), amount(body_.size());
     for (std::size_t l = 0; l < body_.size(); ++l) target[l] = body_.marker_velocity(l)(c);
     for (int pass = 0; pass <= forcing_.iterations; ++pass) {
-      const std::vector<double> u = coupling_.interpolate(c, velocity(c));
+      const std::vector<double> u = coupling_.interpolate(c, predictor);
       if (pass == forcing_.iterations) {  // the slip the passes left
         for (std::size_t l = 0; l < u.size(); ++l)
           slip_after_forcing_ = std::max(slip_after_forcing_, std::abs(target[l] - u[l]));
@@ -66,11 +73,13 @@ void DirectForcing::force() {
         unit(c) = amount[l] / dt;
         angular += body_.arm(l).cross(unit);
       }
-      coupling_.spread(c, amount, velocity(c));
+      coupling_.spread(c, amount, predictor);
+      coupling_.spread(c, amount, increment_);
     }
+    add_forcing(c, increment_);
   }
   // The momentum the forcing gave the fluid is taken from the body; add the change of the
-  // momentum of the fluid inside it.
+  // momentum of the fluid inside it (at the start of the step).
   Vec3 inside_angular;
   const Vec3 inside = momentum_inside(&inside_angular);
   loads_.force = -momentum;
@@ -110,15 +119,6 @@ Vec3 DirectForcing::momentum_inside(Vec3* angular) const {
   MPI_Allreduce(local, all, 6, MPI_DOUBLE, MPI_SUM, grid().comm());
   *angular = Vec3(all[3], all[4], all[5]);
   return {all[0], all[1], all[2]};
-}
-
-void DirectForcing::step() {
-  if (has_outflow()) advance_outflow();
-  predict();
-  force();
-  project();
-  finish_step();
-  check_stability();
 }
 
 double DirectForcing::slip() const {

@@ -1,9 +1,10 @@
 #pragma once
-// Multi-direct forcing (Uhlmann 2005; Breugem 2012) with self-scaling weights, as the flow
-// solver's step with one step added between predictor and projection:
-//   repeat K times, per velocity component c:
-//     e_l = U_body,c(X_l) - (I u*)_l                  slip at the markers
-//     u* += S (dt G),   dt G_l = beta e_l / sigma_l    forcing spread back
+// Multi-direct forcing (Uhlmann 2005; Breugem 2012; Kempe & Froehlich 2012) with self-scaling
+// weights, as the flow solver's step with the forcing added to its predictor: on the explicit
+// predictor u~ = u^n + dt (tendency), repeat K times, per velocity component c:
+//     e_l = U_body,c(X_l) - (I u~)_l                  slip at the markers
+//     u~ += S (dt G),   dt G_l = beta e_l / sigma_l    forcing spread back
+// and the summed forcing enters the implicit (Crank-Nicolson) momentum solve;
 // with I the interpolation, S the spreading and sigma_l = sum_k B_kl the column sums of
 // B = I S (B_kl = sum_x delta_h(x - X_k) delta_h(x - X_l) V_x, symmetric and non-negative for
 // the kernels here). The slip then obeys e <- (I - B D) e with D = diag(beta / sigma). B D is
@@ -27,8 +28,8 @@
 namespace shapeflow::ibm {
 
 struct ForcingSettings {
-  int iterations = 3;      // forcing passes per step (multi-direct forcing)
-  double relaxation = 1;   // beta: 0 < beta < 2 stable, <= 1 monotone
+  int iterations = 3;        // forcing passes per step (multi-direct forcing)
+  double relaxation = 1;     // beta: 0 < beta < 2 stable, <= 1 monotone
   bool self_scaling = true;  // false: the classical weights with marker volume fixed_volume
   double fixed_volume = 0;   // dV_l of the classical weights (0: h^3)
 };
@@ -41,10 +42,8 @@ struct BodyLoads {
 
 class DirectForcing : public flow::NavierStokes {
  public:
-  DirectForcing(const flow::StaggeredGrid& grid, const flow::FlowSettings& flow,
-                ImmersedBody body, const std::string& kernel, const ForcingSettings& forcing);
-
-  void step() override;
+  DirectForcing(const flow::StaggeredGrid& grid, const flow::FlowSettings& flow, ImmersedBody body,
+                const std::string& kernel, const ForcingSettings& forcing);
 
   ImmersedBody& body() { return body_; }
   const ImmersedBody& body() const { return body_; }
@@ -64,7 +63,7 @@ class DirectForcing : public flow::NavierStokes {
 
  private:
   void locate();
-  void force();
+  void add_body_forcing() override;
   Vec3 momentum_inside(Vec3* angular) const;
 
   ImmersedBody body_;
@@ -72,6 +71,7 @@ class DirectForcing : public flow::NavierStokes {
   ForcingSettings forcing_;
   MarkerCoupling coupling_;
   bool located_ = false;
+  PetscVecHandle increment_;  // the velocity the forcing adds over the step, per component
   std::array<std::vector<double>, 3> scale_;  // beta / sigma_l, or the classical dV_l
   BodyLoads loads_;
   double slip_after_forcing_ = 0;

@@ -17,8 +17,10 @@ struct ImmersedBody {
   Vec3 velocity = Vec3::Zero();
   Vec3 angular_velocity = Vec3::Zero();
 
-  // Markers at `spacing` (about the grid spacing) on the shape.
-  static ImmersedBody of(std::shared_ptr<const Shape> shape, double spacing);
+  // Markers at `spacing` (about the grid spacing) on the shape, moved inwards along the normal
+  // by `retraction` (Breugem 2012: a third of a cell makes the forced body's effective size
+  // the true one with the Roma kernel).
+  static ImmersedBody of(std::shared_ptr<const Shape> shape, double spacing, double retraction = 0);
 
   std::size_t size() const { return markers.size(); }
   Vec3 arm(std::size_t l) const { return orientation * markers.position[l]; }

@@ -73,8 +73,7 @@ std::vector<double> MarkerCoupling::overlap(int c) const {
   };
   std::vector<double> density(std::size_t(nx) * ny * o.size(2), 0.0);
   for (const Entry& e : entries_[c]) density[flat(e.node)] += e.weight * e.inverse_volume;
-  for (const Entry& e : entries_[c])
-    local[e.marker] += e.weight * density[flat(e.node)];
+  for (const Entry& e : entries_[c]) local[e.marker] += e.weight * density[flat(e.node)];
   MPI_Allreduce(local.data(), all.data(), int(markers_), MPI_DOUBLE, MPI_SUM, grid_.comm());
   return all;
 }

@@ -34,7 +34,8 @@ class MarkerCoupling {
   std::vector<double> overlap(int c) const;
   // The spectral radius of B D (B = interpolate after spread, D = diag(scale)) by power
   // iteration: the factor by which a forcing pass can amplify the slip's worst mode.
-  double forcing_spectral_radius(int c, const std::vector<double>& scale, int iterations = 60) const;
+  double forcing_spectral_radius(int c, const std::vector<double>& scale,
+                                 int iterations = 60) const;
 
  private:
   struct Entry {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Hopper discharge of spheroids against spheres (studies/dem/README.md).
 # Usage: run_hopper.sh BUILD_DIR PYTHON [short]
-#   full:  1,000 particles each, 1.2 s simulated (4 min on one core)
+#   full:  1,000 particles each, 1.2 s simulated (2.5 min on one core)
 #   short: 300 particles each, 0.7 s simulated (the demo, about 1 min)
 set -euo pipefail
 build=${1:-build}

@@ -9,3 +9,9 @@ shapeflow_test(test_ibm_coupling_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_ibm
 
 shapeflow_test(test_ibm_forcing LABELS unit RANKS 1 LIBRARIES shapeflow_ibm SOURCES
   test_direct_forcing.cpp)
+
+shapeflow_test(test_ibm_sphere_array LABELS regression RANKS 1 LIBRARIES shapeflow_ibm SOURCES
+  test_sphere_array.cpp)
+
+shapeflow_test(test_ibm_hasimoto LABELS validation RANKS 2 TIMEOUT 3600 LIBRARIES shapeflow_ibm
+  SOURCES test_sphere_array_hasimoto.cpp)

@@ -20,11 +20,11 @@ constexpr double h = 1.0 / 8, U = 1.0;
 flow::StaggeredGrid periodic_box(MPI_Comm comm) {
   const double L = 3;
   const int n = int(L / h);
-  return flow::StaggeredGrid(comm,
-                             {flow::Axis::uniform(-L / 2, L / 2, n, true),
-                              flow::Axis::uniform(-L / 2, L / 2, n, true),
-                              flow::Axis::uniform(-L / 2, L / 2, n, true)},
-                             flow::Boundaries::all_periodic());
+  return flow::StaggeredGrid(
+      comm,
+      {flow::Axis::uniform(-L / 2, L / 2, n, true), flow::Axis::uniform(-L / 2, L / 2, n, true),
+       flow::Axis::uniform(-L / 2, L / 2, n, true)},
+      flow::Boundaries::all_periodic());
 }
 
 struct Outcome {
@@ -36,8 +36,7 @@ struct Outcome {
 Outcome run(double marker_spacing, const ForcingSettings& forcing, int steps) {
   const flow::StaggeredGrid grid = periodic_box(PETSC_COMM_WORLD);
   ImmersedBody body = ImmersedBody::of(std::make_shared<Sphere>(0.5), marker_spacing);
-  DirectForcing solver(grid, {.viscosity = 0.05, .time_step = 0.4 * h / U}, body, "roma3",
-                       forcing);
+  DirectForcing solver(grid, {.viscosity = 0.05, .time_step = 0.4 * h / U}, body, "roma3", forcing);
   solver.set_velocity([](const Vec3&) { return Vec3(U, 0, 0); });
   Outcome r;
   try {
@@ -80,9 +79,10 @@ TEST(DirectForcing, SelfScalingStaysStableWhereClassicalWeightsDiverge) {
               bad.diverged ? bad.why.c_str() : "no stop", bad.slip_after_forcing / U);
   EXPECT_TRUE(bad.diverged || bad.slip_after_forcing > 10 * U);
   const Outcome good = run(h / 3, {.iterations = 8}, 3);
-  std::printf("self-scaling weights, markers at h/3: slip / U %.3g after forcing, %.3g after "
-              "projection\n",
-              good.slip_after_forcing / U, good.slip / U);
+  std::printf(
+      "self-scaling weights, markers at h/3: slip / U %.3g after forcing, %.3g after "
+      "projection\n",
+      good.slip_after_forcing / U, good.slip / U);
   EXPECT_FALSE(good.diverged) << good.why;
   EXPECT_LT(good.slip_after_forcing, 0.05 * U);
 }

@@ -14,10 +14,10 @@ namespace {
 
 flow::StaggeredGrid box(MPI_Comm comm) {
   flow::Boundaries b;  // walls all round
-  return flow::StaggeredGrid(comm,
-                             {flow::Axis::uniform(0, 1, 20), flow::Axis::uniform(0, 1, 16),
-                              flow::Axis::uniform(0, 1, 18)},
-                             b, 2);
+  return flow::StaggeredGrid(
+      comm,
+      {flow::Axis::uniform(0, 1, 20), flow::Axis::uniform(0, 1, 16), flow::Axis::uniform(0, 1, 18)},
+      b, 2);
 }
 
 std::vector<Vec3> markers_inside(int count) {
@@ -36,14 +36,17 @@ TEST(MarkerCoupling, InterpolatesLinearFieldsExactly) {
     const auto markers = markers_inside(50);
     PetscVecHandle field;
     PETSC_CHECK(DMCreateGlobalVector(grid.dm(), field.out()));
-    auto linear = [](int c, const Vec3& x) { return 0.3 + c + 2 * x.x() - 1.5 * x.y() + 0.7 * x.z(); };
+    auto linear = [](int c, const Vec3& x) {
+      return 0.3 + c + 2 * x.x() - 1.5 * x.y() + 0.7 * x.z();
+    };
     for (int c = 0; c < 3; ++c) {
       {
         flow::OwnedField f(grid.dm(), field);
         const auto& o = grid.owned();
         for (int k = o.begin[2]; k < o.end[2]; ++k)
           for (int j = o.begin[1]; j < o.end[1]; ++j)
-            for (int i = o.begin[0]; i < o.end[0]; ++i) f(i, j, k) = linear(c, grid.position(c, i, j, k));
+            for (int i = o.begin[0]; i < o.end[0]; ++i)
+              f(i, j, k) = linear(c, grid.position(c, i, j, k));
       }
       coupling.locate(c, markers);
       const auto u = coupling.interpolate(c, field);
