@@ -15,3 +15,6 @@ shapeflow_test(test_ibm_sphere_array LABELS regression RANKS 1 LIBRARIES shapefl
 
 shapeflow_test(test_ibm_hasimoto LABELS validation RANKS 2 TIMEOUT 3600 LIBRARIES shapeflow_ibm
   SOURCES test_sphere_array_hasimoto.cpp)
+
+shapeflow_test(test_ibm_forcing_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_ibm SOURCES
+  test_direct_forcing_mpi.cpp)

@@ -1,5 +1,5 @@
-// Fixture: a fixed sphere in a periodic box driven by a uniform body force G (a periodic array of spheres
-// in Stokes flow):
+// Fixture: a fixed sphere in a periodic box driven by a uniform body force G (a periodic array of
+// spheres in Stokes flow):
 //  - momentum balance: once steady, the drag on the sphere equals the force on all the fluid in
 //    the box, G L^3 (per unit density), whatever the resolution (regression, d/h = 8);
 //  - Hasimoto 1959 (J. Fluid Mech. 5:317): F / (6 pi mu a U) = 1 / (1 - 1.7601 c^1/3 + c -
@@ -33,8 +33,8 @@ inline ArrayResult sphere_array(int per_diameter, double box, int steps) {
   ImmersedBody body = ImmersedBody::of(std::make_shared<Sphere>(d / 2), h, 0.3 * h);
   // Stokes flow (Re = U d / nu about 0.015): the forcing enters the implicit viscous solve, so
   // the steady state does not depend on the step, which only the approach to it limits.
-  DirectForcing solver(grid, {.viscosity = nu, .time_step = 8 * h * h / nu,
-                              .body_force = Vec3(G, 0, 0)},
+  DirectForcing solver(grid,
+                       {.viscosity = nu, .time_step = 8 * h * h / nu, .body_force = Vec3(G, 0, 0)},
                        body, "roma3", {});
   for (int s = 0; s < steps; ++s) solver.step();
   ArrayResult r;

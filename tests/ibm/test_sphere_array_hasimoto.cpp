@@ -15,8 +15,8 @@ TEST(SphereArray, StokesDragMatchesHasimoto) {
   const double c = pi / 6 / (box * box * box);
   const test::ArrayResult r = test::sphere_array(16, box, 600);
   const double K = r.drag / (6 * pi * nu * a * r.superficial);
-  std::printf("d/h = 16, c = %.4f: K = %.4f, Hasimoto %.4f, error %.2f%%\n", c, K, test::hasimoto(c),
-              100 * (K / test::hasimoto(c) - 1));
+  std::printf("d/h = 16, c = %.4f: K = %.4f, Hasimoto %.4f, error %.2f%%\n", c, K,
+              test::hasimoto(c), 100 * (K / test::hasimoto(c) - 1));
   EXPECT_NEAR(K / test::hasimoto(c), 1.0, 0.02);
 }
 
