@@ -18,3 +18,6 @@ shapeflow_test(test_ibm_hasimoto LABELS validation RANKS 2 TIMEOUT 3600 LIBRARIE
 
 shapeflow_test(test_ibm_forcing_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_ibm SOURCES
   test_direct_forcing_mpi.cpp)
+
+shapeflow_test(test_ibm_rotating_sphere LABELS validation RANKS 2 TIMEOUT 3600
+  LIBRARIES shapeflow_ibm SOURCES test_rotating_sphere.cpp)
