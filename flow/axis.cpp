@@ -26,21 +26,29 @@ Axis Axis::uniform(double lower, double upper, int cells, bool periodic) {
 }
 
 namespace {
-// Widths growing from h by `ratio` until `span` is covered: the last is trimmed so they sum to
-// span exactly, and merged into its neighbour if trimming left it much smaller.
+// Widths h r, h r^2, ..., h r^m covering `span` exactly: m is the fewest cells that reach it at
+// the largest ratio, and r <= ratio is then found by bisection, so that the growth stays smooth
+// up to the last cell.
 std::vector<double> growing_widths(double span, double h, double ratio) {
   std::vector<double> w;
-  double covered = 0, next = h * ratio;
-  while (covered + next < span) {
-    w.push_back(next);
-    covered += next;
-    next *= ratio;
+  if (span <= 0) return w;
+  auto covered = [&](double r, int m) {
+    double sum = 0, width = h;
+    for (int k = 0; k < m; ++k) sum += (width *= r);
+    return sum;
+  };
+  int m = 1;
+  while (covered(ratio, m) < span) ++m;
+  double lo = 1e-3, hi = ratio;  // covered(r, m) grows with r
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (covered(mid, m) < span ? lo : hi) = mid;
   }
-  const double rest = span - covered;
-  if (!w.empty() && rest < 0.5 * w.back())
-    w.back() += rest;
-  else if (rest > 0)
-    w.push_back(rest);
+  double width = h;
+  for (int k = 0; k < m; ++k) w.push_back(width *= hi);
+  double sum = 0;
+  for (double x : w) sum += x;
+  w.back() += span - sum;  // rounding
   return w;
 }
 }  // namespace

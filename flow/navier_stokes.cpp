@@ -256,11 +256,18 @@ void NavierStokes::assemble_poisson_matrix() {
 }
 
 void NavierStokes::step() {
+  const double start = MPI_Wtime();
   if (has_outflow_) advance_outflow();
   predict();
   project();
   finish_step();
   check_stability();
+  const double poisson = timings_.poisson, momentum = timings_.momentum, forcing = timings_.forcing;
+  timings_.other += MPI_Wtime() - start - (poisson - poisson_before_) -
+                    (momentum - momentum_before_) - (forcing - forcing_before_);
+  poisson_before_ = poisson;
+  momentum_before_ = momentum;
+  forcing_before_ = forcing;
 }
 
 double NavierStokes::courant_number(Vec3* where) const {
@@ -411,6 +418,7 @@ void NavierStokes::update_known_next_to(int d, int side) {
 // rhs = (V/dt) u^n - (3/2 N^n - 1/2 N^(n-1)) + nu/2 (L u^n + b) + nu/2 b - V grad p^n + V f,
 // with (nu/2) L u^n = (V/dt) u^n - M u^n from the assembled matrix M = V/dt - nu/2 L.
 void NavierStokes::predict() {
+  const double started = MPI_Wtime();
   const double dt = settings_.time_step;
   LocalField u0(grid_.dm(), velocity_[0]), u1(grid_.dm(), velocity_[1]),
       u2(grid_.dm(), velocity_[2]);
@@ -446,9 +454,13 @@ void NavierStokes::predict() {
     PETSC_CHECK(VecScale(explicit_[c], dt));
     PETSC_CHECK(VecAXPY(explicit_[c], 1.0, velocity_[c]));
   }
+  const double forcing_started = MPI_Wtime();
   add_body_forcing();
+  const double forcing_ended = MPI_Wtime();
+  timings_.forcing += forcing_ended - forcing_started;
   for (int c = 0; c < 3; ++c)
     velocity_reports_[c] = solve(momentum_solver_[c], rhs_[c], velocity_[c], "velocity", steps_);
+  timings_.momentum += MPI_Wtime() - started - (forcing_ended - forcing_started);
 }
 
 void NavierStokes::add_forcing(int c, Vec velocity_increment) {
@@ -479,7 +491,10 @@ void NavierStokes::project() {
   MatNullSpace constants;
   PETSC_CHECK(MatGetNullSpace(poisson_matrix_, &constants));
   PETSC_CHECK(MatNullSpaceRemove(constants, poisson_rhs_));
+  const double poisson_started = MPI_Wtime();
   poisson_ = solve(poisson_solver_, poisson_rhs_, phi_, "pressure", steps_);
+  timings_.poisson += MPI_Wtime() - poisson_started;
+  timings_.poisson_iterations += poisson_.iterations;
   {
     LocalField phi(grid_.dm(), phi_);
     for (int c = 0; c < 3; ++c) {

@@ -32,6 +32,16 @@ struct SolveReport {
   double residual = 0;
 };
 
+// Wall-clock seconds spent per stage, summed over the steps (MPI_Wtime on this rank).
+struct StepTimings {
+  double momentum = 0;  // the predictor's right-hand side and its three solves
+  double forcing = 0;   // body forcing (ibm/)
+  double poisson = 0;   // the pressure solve
+  double other = 0;     // divergence, correction, outflow, stability check
+  long poisson_iterations = 0;
+  double total() const { return momentum + forcing + poisson + other; }
+};
+
 class NavierStokes {
  public:
   NavierStokes(const StaggeredGrid& grid, const FlowSettings& settings);
@@ -54,6 +64,7 @@ class NavierStokes {
   long step_count() const { return steps_; }
   const SolveReport& poisson_report() const { return poisson_; }
   const std::array<SolveReport, 3>& velocity_reports() const { return velocity_reports_; }
+  const StepTimings& timings() const { return timings_; }
 
   // The largest |div u| over the cells, and the kinetic energy 1/2 sum u^2 V (per unit density).
   double largest_divergence() const;
@@ -112,6 +123,8 @@ class NavierStokes {
   bool has_outflow_ = false;
   SolveReport poisson_;
   std::array<SolveReport, 3> velocity_reports_;
+  StepTimings timings_;
+  double poisson_before_ = 0, momentum_before_ = 0, forcing_before_ = 0;
   double time_ = 0;
   long steps_ = 0;
 };

@@ -7,5 +7,7 @@ add_library(shapeflow_ibm
   immersed_body.cpp
   marker_coupling.cpp
   direct_forcing.cpp
+  coefficients.cpp
+  single_particle.cpp
 )
 target_link_libraries(shapeflow_ibm PUBLIC shapeflow_flow)

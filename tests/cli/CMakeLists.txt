@@ -6,3 +6,8 @@ add_dependencies(test_cli shapeflow)
 shapeflow_test(test_cli_dem LABELS regression SOURCES test_command_dem.cpp ../core/shapes/mesh_fixtures.cpp)
 target_compile_definitions(test_cli_dem PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
 add_dependencies(test_cli_dem shapeflow)
+
+# Short DNS runs on coarse grids (the driver, not the physics): regression, not under sanitizers.
+shapeflow_test(test_cli_ibm LABELS regression SOURCES test_command_ibm.cpp ../core/shapes/mesh_fixtures.cpp)
+target_compile_definitions(test_cli_ibm PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
+add_dependencies(test_cli_ibm shapeflow)

@@ -3,3 +3,5 @@ shapeflow_test(test_flow_unit LABELS unit RANKS 1 LIBRARIES shapeflow_flow SOURC
 
 shapeflow_test(test_flow_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_flow SOURCES
   test_navier_stokes_mpi.cpp)
+
+shapeflow_test(test_flow_axis LABELS unit LIBRARIES shapeflow_flow SOURCES test_axis.cpp)

@@ -1,5 +1,6 @@
 shapeflow_test(test_ibm_unit LABELS unit LIBRARIES shapeflow_ibm SOURCES
-  kernels/test_delta_kernels.cpp)
+  kernels/test_delta_kernels.cpp
+  test_coefficients.cpp)
 
 shapeflow_test(test_ibm_coupling LABELS unit RANKS 1 LIBRARIES shapeflow_ibm SOURCES
   test_marker_coupling.cpp)

@@ -1,0 +1,209 @@
+// `shapeflow ibm CASE.toml -o DIR`: one resolved DNS of a particle (ibm/single_particle.hpp).
+// Writes forces.csv (time series of force, torque and coefficients) and summary.json with the
+// coefficients averaged over the final window, their spread, and whether the run converged.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <fstream>
+#include <iostream>
+
+#include "cli/command.hpp"
+#include "core/error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/summary_json.hpp"
+#include "core/runtime/progress.hpp"
+#include "core/runtime/runtime.hpp"
+#include "ibm/coefficients.hpp"
+#include "ibm/single_particle.hpp"
+
+namespace shapeflow::cli {
+
+namespace {
+
+struct Sample {
+  double time;
+  ibm::Coefficients c;
+};
+
+// Mean and standard deviation of each coefficient over the samples with time in (from, to].
+struct WindowStats {
+  ibm::Coefficients mean, spread;
+  int count = 0;
+};
+
+WindowStats window(const std::deque<Sample>& samples, double from, double to) {
+  WindowStats w;
+  for (const auto& s : samples)
+    if (s.time > from && s.time <= to) {
+      w.mean.drag += s.c.drag;
+      w.mean.lift += s.c.lift;
+      w.mean.pitching += s.c.pitching;
+      w.mean.rotational += s.c.rotational;
+      ++w.count;
+    }
+  if (w.count == 0) return w;
+  w.mean.drag /= w.count;
+  w.mean.lift /= w.count;
+  w.mean.pitching /= w.count;
+  w.mean.rotational /= w.count;
+  for (const auto& s : samples)
+    if (s.time > from && s.time <= to) {
+      w.spread.drag += std::pow(s.c.drag - w.mean.drag, 2) / w.count;
+      w.spread.lift += std::pow(s.c.lift - w.mean.lift, 2) / w.count;
+      w.spread.pitching += std::pow(s.c.pitching - w.mean.pitching, 2) / w.count;
+      w.spread.rotational += std::pow(s.c.rotational - w.mean.rotational, 2) / w.count;
+    }
+  w.spread.drag = std::sqrt(w.spread.drag);
+  w.spread.lift = std::sqrt(w.spread.lift);
+  w.spread.pitching = std::sqrt(w.spread.pitching);
+  w.spread.rotational = std::sqrt(w.spread.rotational);
+  return w;
+}
+
+// The window means of two successive windows differ by less than the tolerance, relative to the
+// largest coefficient (so that a coefficient near zero, the lift at phi = 0, does not block).
+bool steady(const WindowStats& previous, const WindowStats& last, double tolerance) {
+  if (previous.count == 0 || last.count == 0) return false;
+  const double scale = std::max({std::abs(last.mean.drag), std::abs(last.mean.lift),
+                                 std::abs(last.mean.pitching), std::abs(last.mean.rotational),
+                                 1e-12});
+  const double change = std::max({std::abs(last.mean.drag - previous.mean.drag),
+                                  std::abs(last.mean.lift - previous.mean.lift),
+                                  std::abs(last.mean.pitching - previous.mean.pitching),
+                                  std::abs(last.mean.rotational - previous.mean.rotational)});
+  return change < tolerance * scale;
+}
+
+int run_ibm(const CommonOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const CaseFile file = CaseFile::load(options.case_file, options.overrides);
+  Schema schema;
+  ibm::declare_ibm_keys(schema, file);
+  const Case c = file.validate(schema);
+  if (options.print_config) {
+    if (Runtime::rank() == 0) std::cout << c.resolved_toml();
+    return 0;
+  }
+  if (options.output_dir.empty()) throw InputError("no output folder: pass -o DIR");
+  ibm::SingleParticle p = ibm::build_single_particle(c, PETSC_COMM_WORLD);
+  ibm::DirectForcing& solver = *p.solver;
+  const flow::StaggeredGrid& grid = *p.grid;
+
+  const auto dir = prepare_output_dir(options);
+  spdlog::info("{} at Re = {:g}{}: grid {} x {} x {} = {} cells (d_eq/h = {:g}, largest growth "
+               "{:.3f}), {} markers, dt = {:.3g}",
+               p.rotation ? "rotating particle" : "particle", p.reynolds,
+               p.rotation ? "" : fmt::format(", phi = {:g} deg", p.angle_of_attack),
+               grid.cells(0), grid.cells(1), grid.cells(2), grid.cell_count(), p.d_eq / p.h,
+               std::max({grid.axis(0).largest_growth(), grid.axis(1).largest_growth(),
+                         grid.axis(2).largest_growth()}),
+               solver.body().size(), solver.settings().time_step);
+
+  std::ofstream csv;
+  if (Runtime::rank() == 0) {
+    csv.open(partial_path(dir / "forces.csv"));
+    csv << "time,Fx,Fy,Fz,Tx,Ty,Tz,CD,CL,CT,CR,slip,poisson_iterations\n";
+  }
+  std::deque<Sample> samples;
+  const double dt = solver.settings().time_step;
+  const long total = std::lround(p.end_time / dt);
+  Progress progress("ibm", total);
+  bool converged = false;
+  WindowStats previous, last;
+  while (solver.step_count() < total) {
+    solver.step();
+    const double t = solver.time();
+    // The loads per unit density; forces and torques in newtons for rho = 1 kg/m^3.
+    const ibm::BodyLoads& loads = solver.loads();
+    ibm::Coefficients coefficients;
+    if (p.rotation)
+      coefficients.rotational = ibm::rotational_coefficient(loads.torque, p.omega, p.d_eq);
+    else
+      coefficients = ibm::translation_coefficients(loads.force, loads.torque, p.stream, p.axis,
+                                                   p.d_eq);
+    samples.push_back({t, coefficients});
+    while (!samples.empty() && samples.front().time < t - 2 * p.steady_window - dt)
+      samples.pop_front();
+    if (csv.is_open() && solver.step_count() % p.output_every == 0)
+      csv << fmt::format("{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},"
+                         "{:.8g},{:.4g},{}\n",
+                         t, loads.force.x(), loads.force.y(), loads.force.z(), loads.torque.x(),
+                         loads.torque.y(), loads.torque.z(), coefficients.drag, coefficients.lift,
+                         coefficients.pitching, coefficients.rotational, solver.slip_after_forcing(),
+                         solver.poisson_report().iterations);
+    if (t >= 2 * p.steady_window) {
+      previous = window(samples, t - 2 * p.steady_window, t - p.steady_window);
+      last = window(samples, t - p.steady_window, t);
+      if (steady(previous, last, p.steady_tolerance)) {
+        converged = true;
+        break;
+      }
+    }
+    progress.update(solver.step_count(), t);
+  }
+  progress.finish();
+  if (csv.is_open()) {
+    csv.close();
+    commit_partial(dir / "forces.csv");
+  }
+  if (!converged) last = window(samples, solver.time() - p.steady_window, solver.time());
+
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto& timings = solver.timings();
+  Json summary;
+  summary["provenance"] = provenance("ibm", options.case_file);
+  summary["mode"] = p.rotation ? "rotation" : "translation";
+  summary["Re"] = p.reynolds;
+  summary["phi"] = p.angle_of_attack;
+  summary["d_eq"] = p.d_eq;
+  summary["d_eq_over_h"] = p.d_eq / p.h;
+  summary["CD"] = last.mean.drag;
+  summary["CL"] = last.mean.lift;
+  summary["CT"] = last.mean.pitching;
+  summary["CR"] = last.mean.rotational;
+  summary["CD_std"] = last.spread.drag;
+  summary["CL_std"] = last.spread.lift;
+  summary["CT_std"] = last.spread.pitching;
+  summary["CR_std"] = last.spread.rotational;
+  summary["converged"] = converged;
+  summary["time"] = solver.time();
+  summary["steps"] = solver.step_count();
+  summary["time_step"] = dt;
+  summary["grid"] = {{"cells", {grid.cells(0), grid.cells(1), grid.cells(2)}},
+                     {"total", grid.cell_count()},
+                     {"domain_d_eq",
+                      {{"upstream", p.domain.upstream},
+                       {"downstream", p.domain.downstream},
+                       {"lateral", p.domain.lateral}}}};
+  summary["markers"] = solver.body().size();
+  summary["slip_after_forcing"] = solver.slip_after_forcing();
+  summary["wall_time"] = wall;
+  summary["seconds_per_cell_step"] =
+      timings.total() / (double(grid.cell_count()) * std::max(1L, solver.step_count()));
+  summary["poisson_iterations_per_step"] =
+      double(timings.poisson_iterations) / std::max(1L, solver.step_count());
+  summary["files"] = {"forces.csv"};
+  if (Runtime::rank() == 0) write_summary(dir, summary);
+  spdlog::info("{}: C_D = {:.4f}, C_L = {:.4f}, C_T = {:.4f}, C_R = {:.4f} after t = {:.3g} ({} "
+               "steps, {:.1f} s); wrote {}",
+               converged ? "converged" : "not converged (end time reached)", last.mean.drag,
+               last.mean.lift, last.mean.pitching, last.mean.rotational, solver.time(),
+               solver.step_count(), wall, (dir / "summary.json").string());
+  return 0;
+}
+
+}  // namespace
+
+Command register_ibm_command(CLI::App& app) {
+  auto* command =
+      app.add_subcommand("ibm", "one resolved DNS of a particle: drag, lift and torques");
+  auto options = std::make_shared<CommonOptions>();
+  add_common_options(*command, *options);
+  return {command, [options] { return run_ibm(*options); }};
+}
+
+}  // namespace shapeflow::cli

@@ -1,0 +1,162 @@
+#include "ibm/single_particle.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/shapes/shape_factory.hpp"
+
+namespace shapeflow::ibm {
+
+DomainSize domain_for(double reynolds) {
+  const double w = std::clamp(20.0 / std::sqrt(reynolds), 4.0, 20.0);
+  return {w, 2 * w, w};
+}
+
+void declare_ibm_keys(Schema& s, const CaseFile& file) {
+  declare_shape_keys(s, file, "particle.shape");
+  s.string("particle.mode")
+      .one_of({"translation", "rotation"})
+      .by_default(std::string("translation"))
+      .describe("a fixed particle in a uniform stream, or one rotating in fluid at rest");
+  s.real("particle.angle_of_attack")
+      .with_unit("deg")
+      .at_least(0)
+      .at_most(90)
+      .by_default(0.0)
+      .describe("angle between the symmetry axis and the stream");
+  s.real_list("particle.rotation_axis")
+      .by_default(std::vector<double>{1, 0, 0})
+      .describe("rotation axis in the body frame (rotation mode)");
+  s.real("flow.reynolds")
+      .positive()
+      .describe("Re = U d_eq / nu (translation) or Re_R = Omega d_eq^2 / nu (rotation)");
+  s.integer("grid.cells_per_diameter")
+      .at_least(4)
+      .at_most(256)
+      .by_default(std::int64_t{16})
+      .describe("d_eq / h in the uniform block around the particle");
+  s.real("grid.stretching")
+      .at_least(1)
+      .at_most(1.3)
+      .by_default(1.05)
+      .describe("largest ratio of neighbouring cell widths outside the block");
+  for (const char* side : {"upstream", "downstream", "lateral"})
+    s.real(std::string("grid.") + side)
+        .with_unit("d_eq")
+        .at_least(0)
+        .by_default(0.0)
+        .describe(std::string("distance from the particle to the ") + side +
+                  " boundary (0: the rule of docs/ibm.md)");
+  s.string("ibm.kernel")
+      .one_of(delta_kernel_names())
+      .by_default(std::string("roma3"))
+      .describe("regularised delta kernel");
+  s.integer("ibm.iterations").at_least(1).at_most(20).by_default(std::int64_t{3}).describe(
+      "forcing passes per step");
+  s.real("ibm.relaxation")
+      .positive()
+      .at_most(1.5)
+      .by_default(1.0)
+      .describe("beta of the self-scaling weights (stable below 2, monotone up to 1)");
+  s.real("ibm.retraction")
+      .with_unit("cells")
+      .at_least(0)
+      .at_most(1)
+      .by_default(0.3)
+      .describe("markers moved inwards by this many cells (Breugem 2012)");
+  s.real("run.courant").positive().at_most(0.9).by_default(0.4).describe(
+      "Courant number of the time step");
+  s.real("run.end_time")
+      .with_unit("d_eq/U")
+      .positive()
+      .by_default(60.0)
+      .describe("the longest run, in convective times (rotation: 1/Omega)");
+  s.real("run.steady_tolerance")
+      .positive()
+      .by_default(1e-3)
+      .describe("steady when the coefficients' window means change by less than this");
+  s.real("run.steady_window")
+      .with_unit("d_eq/U")
+      .positive()
+      .by_default(5.0)
+      .describe("the averaging window");
+  s.integer("output.forces_every").at_least(1).by_default(std::int64_t{1}).describe(
+      "steps between lines of forces.csv");
+}
+
+SingleParticle build_single_particle(const Case& c, MPI_Comm comm) {
+  SingleParticle p;
+  const std::shared_ptr<const Shape> shape = make_shape(c, "particle.shape");
+  p.d_eq = shape->mass_properties().d_eq();
+  p.rotation = c.string("particle.mode") == "rotation";
+  p.reynolds = c.real("flow.reynolds");
+  p.angle_of_attack = c.real("particle.angle_of_attack");
+  const double d = p.d_eq;
+  p.h = d / double(c.integer("grid.cells_per_diameter"));
+
+  // The symmetry axis (body z) in the x-z plane at phi from the stream (+x).
+  const double phi = p.angle_of_attack * pi / 180;
+  const Quat q(Eigen::AngleAxisd(pi / 2 - phi, Vec3::UnitY()));
+  p.axis = q * Vec3::UnitZ();
+
+  p.domain = domain_for(p.rotation ? std::max(p.reynolds, 1.0) : p.reynolds);
+  if (c.real("grid.upstream") > 0) p.domain.upstream = c.real("grid.upstream");
+  if (c.real("grid.downstream") > 0) p.domain.downstream = c.real("grid.downstream");
+  if (c.real("grid.lateral") > 0) p.domain.lateral = c.real("grid.lateral");
+  if (p.rotation) p.domain.upstream = p.domain.downstream = p.domain.lateral;
+
+  // The uniform block covers the particle with a margin of a quarter diameter and the kernel.
+  const double reach = shape->half_extent().norm() + 0.25 * d + 3 * p.h;
+  const double ratio = c.real("grid.stretching");
+  auto axis = [&](double before, double after, double block_before, double block_after) {
+    if (block_before >= before * d || block_after >= after * d)
+      c.fail("grid.lateral", "the domain must extend beyond the particle's block");
+    return flow::Axis::stretched(-before * d, after * d, -block_before, block_after, p.h, ratio);
+  };
+  flow::Boundaries b;
+  double speed;
+  if (p.rotation) {
+    for (auto& dir : b.side) dir[0] = dir[1] = flow::BoundaryCondition::slip();
+    speed = shape->half_extent().norm();  // the largest surface speed at Omega = 1
+  } else {
+    p.stream = Vec3(1, 0, 0);
+    b.side[0][0] = flow::BoundaryCondition::inflow(p.stream);
+    b.side[0][1] = flow::BoundaryCondition::outflow(p.stream);
+    for (int dir = 1; dir < 3; ++dir)
+      b.side[dir][0] = b.side[dir][1] = flow::BoundaryCondition::slip();
+    speed = 1;
+  }
+  p.grid = std::make_unique<flow::StaggeredGrid>(
+      comm,
+      std::array<flow::Axis, 3>{
+          axis(p.domain.upstream, p.domain.downstream, reach, reach + 0.5 * d),
+          axis(p.domain.lateral, p.domain.lateral, reach, reach),
+          axis(p.domain.lateral, p.domain.lateral, reach, reach)},
+      b);
+
+  const double nu = p.rotation ? d * d / p.reynolds : d / p.reynolds;
+  const double dt = c.real("run.courant") * p.h / speed;
+  ImmersedBody body = ImmersedBody::of(shape, p.h, c.real("ibm.retraction") * p.h);
+  body.orientation = q;
+  if (p.rotation) {
+    const Vec3 a = c.vec3("particle.rotation_axis");
+    if (a.norm() == 0) c.fail("particle.rotation_axis", "must not be zero");
+    p.omega = q * a.normalized();
+    body.angular_velocity = p.omega;
+  }
+  ForcingSettings forcing;
+  forcing.iterations = int(c.integer("ibm.iterations"));
+  forcing.relaxation = c.real("ibm.relaxation");
+  p.solver = std::make_unique<DirectForcing>(*p.grid, flow::FlowSettings{.viscosity = nu,
+                                                                          .time_step = dt},
+                                             std::move(body), c.string("ibm.kernel"), forcing);
+  if (!p.rotation) p.solver->set_velocity([&](const Vec3&) { return p.stream; });
+  p.end_time = c.real("run.end_time") * (p.rotation ? 1.0 : d);
+  p.steady_window = c.real("run.steady_window") * (p.rotation ? 1.0 : d);
+  p.steady_tolerance = c.real("run.steady_tolerance");
+  p.output_every = long(c.integer("output.forces_every"));
+  return p;
+}
+
+}  // namespace shapeflow::ibm

@@ -1,0 +1,41 @@
+#pragma once
+// The single-particle DNS of `shapeflow ibm`: one fixed particle of any core/ shape at angle of
+// attack phi in a uniform stream at Re (mode "translation"), or rotating at Re_R in fluid at rest
+// (mode "rotation"), in a box sized from the Reynolds number (domain_for), on a grid with a
+// uniform block of d_eq / cells_per_diameter around the particle and geometric stretching
+// outside. Units: d_eq from the shape, unit density, stream speed 1 (translation) or rotation
+// rate 1 (rotation); the viscosity follows from the Reynolds number.
+#include <memory>
+
+#include "core/input/case_file.hpp"
+#include "ibm/direct_forcing.hpp"
+
+namespace shapeflow::ibm {
+
+// The box, in particle diameters, for a Reynolds number: a disturbance decays as 1/r up to the
+// Oseen length d / Re and faster beyond it, so the lateral half-width W grows as Re falls,
+// W = clamp(20 / sqrt(Re), 4, 20) d; upstream W, downstream 2 W. Preliminary: the blockage error of
+// this rule is still to be measured against larger boxes (issue 4).
+struct DomainSize {
+  double upstream = 0, downstream = 0, lateral = 0;  // in d_eq
+};
+DomainSize domain_for(double reynolds);
+
+void declare_ibm_keys(Schema& schema, const CaseFile& file);
+
+struct SingleParticle {
+  std::unique_ptr<flow::StaggeredGrid> grid;
+  std::unique_ptr<DirectForcing> solver;
+  bool rotation = false;
+  double reynolds = 0, angle_of_attack = 0, d_eq = 0, h = 0;
+  Vec3 stream = Vec3::Zero();   // the fluid's velocity far away (translation)
+  Vec3 axis = Vec3::UnitZ();    // the symmetry axis in the world frame
+  Vec3 omega = Vec3::Zero();    // the rotation (rotation mode)
+  double end_time = 0, steady_tolerance = 0, steady_window = 0;
+  long output_every = 1;
+  DomainSize domain;
+};
+
+SingleParticle build_single_particle(const Case& c, MPI_Comm comm);
+
+}  // namespace shapeflow::ibm

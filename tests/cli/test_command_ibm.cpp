@@ -1,0 +1,99 @@
+// `shapeflow ibm` as a user runs it: a short run writes forces.csv and a summary with the
+// coefficients (a sphere at phi = 0 has no lift or pitching torque, by symmetry, to rounding of
+// the solver), the sign convention of the pitching torque turns a prolate spheroid broadside,
+// and bad input is refused before any output.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/run_command.hpp"
+#include "tests/core/shapes/mesh_fixtures.hpp"
+
+namespace shapeflow {
+namespace {
+
+// Small and short: a coarse grid in a small box, to exercise the driver, not the physics.
+const std::string sphere = R"(
+[particle]
+shape = { kind = "sphere", d_eq = 1.0 }
+
+[flow]
+reynolds = 50.0
+
+[grid]
+cells_per_diameter = 6
+upstream = 2.0
+downstream = 3.0
+lateral = 2.0
+stretching = 1.2
+
+[run]
+end_time = 1.0
+steady_window = 0.4
+)";
+
+class IbmCommand : public ::testing::Test {
+ protected:
+  std::filesystem::path dir = test::fresh_temp_dir("cli-ibm");
+  std::string write_case(const std::string& text) {
+    const auto path = dir / "case.toml";
+    std::ofstream(path) << text;
+    return path.string();
+  }
+  nlohmann::json summary(const std::filesystem::path& run) {
+    return nlohmann::json::parse(std::ifstream(run / "summary.json"));
+  }
+};
+
+TEST_F(IbmCommand, WritesForcesAndCoefficients) {
+  const auto out = dir / "sphere";
+  const auto r = test::run("ibm " + write_case(sphere) + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto s = summary(out);
+  std::printf("coarse sphere, Re 50, t = 1: C_D %.3f, C_L %.2e, C_T %.2e\n", s["CD"].get<double>(),
+              s["CL"].get<double>(), s["CT"].get<double>());
+  EXPECT_GT(s["CD"].get<double>(), 0.5);
+  EXPECT_LT(std::abs(s["CL"].get<double>()), 1e-6 * s["CD"].get<double>());
+  EXPECT_LT(std::abs(s["CT"].get<double>()), 1e-6 * s["CD"].get<double>());
+  for (const char* key : {"CD_std", "converged", "d_eq_over_h", "grid", "seconds_per_cell_step"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  std::ifstream forces(out / "forces.csv");
+  std::string header;
+  std::getline(forces, header);
+  EXPECT_EQ(header.rfind("time,Fx,Fy,Fz,Tx,Ty,Tz,CD,CL,CT,CR", 0), 0u);
+}
+
+// A prolate spheroid at 45 degrees in a stream: the pitching torque turns it broadside, which the
+// conventions (docs/ibm.md) make a positive C_T; and its lift is positive, as the Stokes law
+// C_L = (C_D90 - C_D0) sin(phi) cos(phi) of a prolate body is.
+TEST_F(IbmCommand, ProlateSpheroidIsTurnedBroadside) {
+  const auto out = dir / "spheroid";
+  const auto r = test::run(
+      "ibm " + write_case(sphere) +
+      " --set 'particle.shape={kind=\"spheroid\",d_eq=1.0,aspect_ratio=2.5}'"
+      " --set particle.angle_of_attack=45 -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto s = summary(out);
+  std::printf("coarse spheroid AR 2.5, phi 45, Re 50, t = 1: C_D %.3f, C_L %.3f, C_T %.3f\n",
+              s["CD"].get<double>(), s["CL"].get<double>(), s["CT"].get<double>());
+  EXPECT_GT(s["CT"].get<double>(), 0);
+  EXPECT_GT(s["CL"].get<double>(), 0);
+}
+
+TEST_F(IbmCommand, BadInputIsRefusedBeforeAnyOutput) {
+  const std::string c = write_case(sphere);
+  for (const std::string set : {"flow.reynolds=-1", "ibm.kernel=roma", "particle.angle_of_attack=120",
+                                "grid.cellz_per_diameter=8"}) {
+    const auto out = dir / ("bad-" + std::to_string(std::hash<std::string>()(set)));
+    const auto r = test::run("ibm " + c + " --set " + set + " -o " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << set << "\n" << r.output;
+    // The value came from --set, so the message names that and the key.
+    EXPECT_NE(r.output.find("--set " + set.substr(0, set.find('='))), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << set;
+  }
+}
+
+}  // namespace
+}  // namespace shapeflow
