@@ -25,10 +25,11 @@ void report(const char* name, const flow::NavierStokes& solver, long cells, int 
   MPI_Reduce(local, worst, 5, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
   if (Runtime::rank() != 0) return;
   const double per = 1.0 / (double(cells) * steps);
-  std::printf("%s: %ld cells, %d steps on %d ranks: %.3e s per cell-step (momentum %.3e, IBM "
-              "%.3e, Poisson %.3e, other %.3e); Poisson %.1f iterations per step\n",
-              name, cells, steps, Runtime::size(), worst[4] * per, worst[0] * per, worst[1] * per,
-              worst[2] * per, worst[3] * per, double(t.poisson_iterations) / steps);
+  std::printf(
+      "%s: %ld cells, %d steps on %d ranks: %.3e s per cell-step (momentum %.3e, IBM "
+      "%.3e, Poisson %.3e, other %.3e); Poisson %.1f iterations per step\n",
+      name, cells, steps, Runtime::size(), worst[4] * per, worst[0] * per, worst[1] * per,
+      worst[2] * per, worst[3] * per, double(t.poisson_iterations) / steps);
 }
 }  // namespace
 
@@ -52,8 +53,8 @@ int main(int argc, char** argv) {
           {flow::Axis::uniform(0, 4 * pi, 128, true), flow::Axis::uniform(0, 2, 64),
            flow::Axis::uniform(0, 2 * pi, 64, true)},
           b);
-      flow::NavierStokes solver(grid, {.viscosity = 1.0 / 180, .time_step = 0.01,
-                                       .body_force = Vec3(1, 0, 0)});
+      flow::NavierStokes solver(
+          grid, {.viscosity = 1.0 / 180, .time_step = 0.01, .body_force = Vec3(1, 0, 0)});
       solver.set_velocity([](const Vec3& x) {
         return Vec3(1.5 * x.y() * (2 - x.y()) + 0.1 * std::sin(x.z()), 0.05 * std::sin(x.x()), 0);
       });
@@ -64,23 +65,20 @@ int main(int argc, char** argv) {
       flow::Boundaries b;
       b.side[0][0] = flow::BoundaryCondition::inflow(Vec3(1, 0, 0));
       b.side[0][1] = flow::BoundaryCondition::outflow(Vec3(1, 0, 0));
-      for (int d = 1; d < 3; ++d)
-        b.side[d][0] = b.side[d][1] = flow::BoundaryCondition::slip();
+      for (int d = 1; d < 3; ++d) b.side[d][0] = b.side[d][1] = flow::BoundaryCondition::slip();
       const flow::StaggeredGrid grid(PETSC_COMM_WORLD,
                                      {flow::Axis::stretched(-10, 10, -1, 5, h, 1.04),
                                       flow::Axis::stretched(-10, 10, -1, 1, h, 1.3),
                                       flow::Axis::stretched(-10, 10, -1, 1, h, 1.3)},
                                      b);
-      ibm::ImmersedBody body =
-          ibm::ImmersedBody::of(std::make_shared<Sphere>(0.5), h, 0.3 * h);
+      ibm::ImmersedBody body = ibm::ImmersedBody::of(std::make_shared<Sphere>(0.5), h, 0.3 * h);
       ibm::DirectForcing solver(grid, {.viscosity = 0.01, .time_step = 0.02}, body, "roma3", {});
       solver.set_velocity([](const Vec3&) { return Vec3(1, 0, 0); });
       for (int i = 0; i < steps; ++i) solver.step();
       report("sphere", solver, grid.cell_count(), steps);
       if (Runtime::rank() == 0)
         std::printf("sphere: grid %d x %d x %d, C_D after %d steps %.4f\n", grid.cells(0),
-                    grid.cells(1), grid.cells(2), steps,
-                    solver.loads().force.x() / (0.5 * pi / 4));
+                    grid.cells(1), grid.cells(2), steps, solver.loads().force.x() / (0.5 * pi / 4));
     } else {
       throw Error("unknown case " + which + "; the cases are channel, sphere");
     }

@@ -67,9 +67,9 @@ WindowStats window(const std::deque<Sample>& samples, double from, double to) {
 // largest coefficient (so that a coefficient near zero, the lift at phi = 0, does not block).
 bool steady(const WindowStats& previous, const WindowStats& last, double tolerance) {
   if (previous.count == 0 || last.count == 0) return false;
-  const double scale = std::max({std::abs(last.mean.drag), std::abs(last.mean.lift),
-                                 std::abs(last.mean.pitching), std::abs(last.mean.rotational),
-                                 1e-12});
+  const double scale =
+      std::max({std::abs(last.mean.drag), std::abs(last.mean.lift), std::abs(last.mean.pitching),
+                std::abs(last.mean.rotational), 1e-12});
   const double change = std::max({std::abs(last.mean.drag - previous.mean.drag),
                                   std::abs(last.mean.lift - previous.mean.lift),
                                   std::abs(last.mean.pitching - previous.mean.pitching),
@@ -93,14 +93,15 @@ int run_ibm(const CommonOptions& options) {
   const flow::StaggeredGrid& grid = *p.grid;
 
   const auto dir = prepare_output_dir(options);
-  spdlog::info("{} at Re = {:g}{}: grid {} x {} x {} = {} cells (d_eq/h = {:g}, largest growth "
-               "{:.3f}), {} markers, dt = {:.3g}",
-               p.rotation ? "rotating particle" : "particle", p.reynolds,
-               p.rotation ? "" : fmt::format(", phi = {:g} deg", p.angle_of_attack),
-               grid.cells(0), grid.cells(1), grid.cells(2), grid.cell_count(), p.d_eq / p.h,
-               std::max({grid.axis(0).largest_growth(), grid.axis(1).largest_growth(),
-                         grid.axis(2).largest_growth()}),
-               solver.body().size(), solver.settings().time_step);
+  spdlog::info(
+      "{} at Re = {:g}{}: grid {} x {} x {} = {} cells (d_eq/h = {:g}, largest growth "
+      "{:.3f}), {} markers, dt = {:.3g}",
+      p.rotation ? "rotating particle" : "particle", p.reynolds,
+      p.rotation ? "" : fmt::format(", phi = {:g} deg", p.angle_of_attack), grid.cells(0),
+      grid.cells(1), grid.cells(2), grid.cell_count(), p.d_eq / p.h,
+      std::max({grid.axis(0).largest_growth(), grid.axis(1).largest_growth(),
+                grid.axis(2).largest_growth()}),
+      solver.body().size(), solver.settings().time_step);
 
   std::ofstream csv;
   if (Runtime::rank() == 0) {
@@ -122,18 +123,18 @@ int run_ibm(const CommonOptions& options) {
     if (p.rotation)
       coefficients.rotational = ibm::rotational_coefficient(loads.torque, p.omega, p.d_eq);
     else
-      coefficients = ibm::translation_coefficients(loads.force, loads.torque, p.stream, p.axis,
-                                                   p.d_eq);
+      coefficients =
+          ibm::translation_coefficients(loads.force, loads.torque, p.stream, p.axis, p.d_eq);
     samples.push_back({t, coefficients});
     while (!samples.empty() && samples.front().time < t - 2 * p.steady_window - dt)
       samples.pop_front();
     if (csv.is_open() && solver.step_count() % p.output_every == 0)
-      csv << fmt::format("{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},"
-                         "{:.8g},{:.4g},{}\n",
-                         t, loads.force.x(), loads.force.y(), loads.force.z(), loads.torque.x(),
-                         loads.torque.y(), loads.torque.z(), coefficients.drag, coefficients.lift,
-                         coefficients.pitching, coefficients.rotational, solver.slip_after_forcing(),
-                         solver.poisson_report().iterations);
+      csv << fmt::format(
+          "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},"
+          "{:.8g},{:.4g},{}\n",
+          t, loads.force.x(), loads.force.y(), loads.force.z(), loads.torque.x(), loads.torque.y(),
+          loads.torque.z(), coefficients.drag, coefficients.lift, coefficients.pitching,
+          coefficients.rotational, solver.slip_after_forcing(), solver.poisson_report().iterations);
     if (t >= 2 * p.steady_window) {
       previous = window(samples, t - 2 * p.steady_window, t - p.steady_window);
       last = window(samples, t - p.steady_window, t);
@@ -188,11 +189,12 @@ int run_ibm(const CommonOptions& options) {
       double(timings.poisson_iterations) / std::max(1L, solver.step_count());
   summary["files"] = {"forces.csv"};
   if (Runtime::rank() == 0) write_summary(dir, summary);
-  spdlog::info("{}: C_D = {:.4f}, C_L = {:.4f}, C_T = {:.4f}, C_R = {:.4f} after t = {:.3g} ({} "
-               "steps, {:.1f} s); wrote {}",
-               converged ? "converged" : "not converged (end time reached)", last.mean.drag,
-               last.mean.lift, last.mean.pitching, last.mean.rotational, solver.time(),
-               solver.step_count(), wall, (dir / "summary.json").string());
+  spdlog::info(
+      "{}: C_D = {:.4f}, C_L = {:.4f}, C_T = {:.4f}, C_R = {:.4f} after t = {:.3g} ({} "
+      "steps, {:.1f} s); wrote {}",
+      converged ? "converged" : "not converged (end time reached)", last.mean.drag, last.mean.lift,
+      last.mean.pitching, last.mean.rotational, solver.time(), solver.step_count(), wall,
+      (dir / "summary.json").string());
   return 0;
 }
 

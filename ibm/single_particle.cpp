@@ -52,8 +52,11 @@ void declare_ibm_keys(Schema& s, const CaseFile& file) {
       .one_of(delta_kernel_names())
       .by_default(std::string("roma3"))
       .describe("regularised delta kernel");
-  s.integer("ibm.iterations").at_least(1).at_most(20).by_default(std::int64_t{3}).describe(
-      "forcing passes per step");
+  s.integer("ibm.iterations")
+      .at_least(1)
+      .at_most(20)
+      .by_default(std::int64_t{3})
+      .describe("forcing passes per step");
   s.real("ibm.relaxation")
       .positive()
       .at_most(1.5)
@@ -65,8 +68,11 @@ void declare_ibm_keys(Schema& s, const CaseFile& file) {
       .at_most(1)
       .by_default(0.3)
       .describe("markers moved inwards by this many cells (Breugem 2012)");
-  s.real("run.courant").positive().at_most(0.9).by_default(0.4).describe(
-      "Courant number of the time step");
+  s.real("run.courant")
+      .positive()
+      .at_most(0.9)
+      .by_default(0.4)
+      .describe("Courant number of the time step");
   s.real("run.end_time")
       .with_unit("d_eq/U")
       .positive()
@@ -81,8 +87,10 @@ void declare_ibm_keys(Schema& s, const CaseFile& file) {
       .positive()
       .by_default(5.0)
       .describe("the averaging window");
-  s.integer("output.forces_every").at_least(1).by_default(std::int64_t{1}).describe(
-      "steps between lines of forces.csv");
+  s.integer("output.forces_every")
+      .at_least(1)
+      .by_default(std::int64_t{1})
+      .describe("steps between lines of forces.csv");
 }
 
 SingleParticle build_single_particle(const Case& c, MPI_Comm comm) {
@@ -148,9 +156,9 @@ SingleParticle build_single_particle(const Case& c, MPI_Comm comm) {
   ForcingSettings forcing;
   forcing.iterations = int(c.integer("ibm.iterations"));
   forcing.relaxation = c.real("ibm.relaxation");
-  p.solver = std::make_unique<DirectForcing>(*p.grid, flow::FlowSettings{.viscosity = nu,
-                                                                          .time_step = dt},
-                                             std::move(body), c.string("ibm.kernel"), forcing);
+  p.solver =
+      std::make_unique<DirectForcing>(*p.grid, flow::FlowSettings{.viscosity = nu, .time_step = dt},
+                                      std::move(body), c.string("ibm.kernel"), forcing);
   if (!p.rotation) p.solver->set_velocity([&](const Vec3&) { return p.stream; });
   p.end_time = c.real("run.end_time") * (p.rotation ? 1.0 : d);
   p.steady_window = c.real("run.steady_window") * (p.rotation ? 1.0 : d);

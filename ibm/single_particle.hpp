@@ -28,9 +28,9 @@ struct SingleParticle {
   std::unique_ptr<DirectForcing> solver;
   bool rotation = false;
   double reynolds = 0, angle_of_attack = 0, d_eq = 0, h = 0;
-  Vec3 stream = Vec3::Zero();   // the fluid's velocity far away (translation)
-  Vec3 axis = Vec3::UnitZ();    // the symmetry axis in the world frame
-  Vec3 omega = Vec3::Zero();    // the rotation (rotation mode)
+  Vec3 stream = Vec3::Zero();  // the fluid's velocity far away (translation)
+  Vec3 axis = Vec3::UnitZ();   // the symmetry axis in the world frame
+  Vec3 omega = Vec3::Zero();   // the rotation (rotation mode)
   double end_time = 0, steady_tolerance = 0, steady_window = 0;
   long output_every = 1;
   DomainSize domain;

@@ -69,10 +69,10 @@ TEST_F(IbmCommand, WritesForcesAndCoefficients) {
 // C_L = (C_D90 - C_D0) sin(phi) cos(phi) of a prolate body is.
 TEST_F(IbmCommand, ProlateSpheroidIsTurnedBroadside) {
   const auto out = dir / "spheroid";
-  const auto r = test::run(
-      "ibm " + write_case(sphere) +
-      " --set 'particle.shape={kind=\"spheroid\",d_eq=1.0,aspect_ratio=2.5}'"
-      " --set particle.angle_of_attack=45 -o " + out.string());
+  const auto r = test::run("ibm " + write_case(sphere) +
+                           " --set 'particle.shape={kind=\"spheroid\",d_eq=1.0,aspect_ratio=2.5}'"
+                           " --set particle.angle_of_attack=45 -o " +
+                           out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto s = summary(out);
   std::printf("coarse spheroid AR 2.5, phi 45, Re 50, t = 1: C_D %.3f, C_L %.3f, C_T %.3f\n",
@@ -83,8 +83,8 @@ TEST_F(IbmCommand, ProlateSpheroidIsTurnedBroadside) {
 
 TEST_F(IbmCommand, BadInputIsRefusedBeforeAnyOutput) {
   const std::string c = write_case(sphere);
-  for (const std::string set : {"flow.reynolds=-1", "ibm.kernel=roma", "particle.angle_of_attack=120",
-                                "grid.cellz_per_diameter=8"}) {
+  for (const std::string set : {"flow.reynolds=-1", "ibm.kernel=roma",
+                                "particle.angle_of_attack=120", "grid.cellz_per_diameter=8"}) {
     const auto out = dir / ("bad-" + std::to_string(std::hash<std::string>()(set)));
     const auto r = test::run("ibm " + c + " --set " + set + " -o " + out.string());
     EXPECT_EQ(r.exit_code, 2) << set << "\n" << r.output;

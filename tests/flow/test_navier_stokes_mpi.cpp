@@ -110,5 +110,28 @@ TEST_F(FlowMpiTest, DisturbedChannelIsTheSameOnOneAndTwoRanks) {
   EXPECT_LT(d, 1e-9);
 }
 
+// An inflow profile and a convective outflow (whose mass correction and boundary update are
+// collective), with the outflow plane on one rank only.
+TEST_F(FlowMpiTest, InflowOutflowChannelIsTheSameOnOneAndTwoRanks) {
+  const double d = largest_difference(
+      [](MPI_Comm comm) {
+        Boundaries b = Boundaries::all_periodic();
+        b.side[0][0] = BoundaryCondition::inflow(
+            [](const Vec3& x) { return Vec3(6 * 0.3 * x.y() * (1 - x.y()), 0, 0); });
+        b.side[0][1] = BoundaryCondition::outflow(Vec3(0.3, 0, 0));
+        b.side[1][0] = BoundaryCondition::wall();
+        b.side[1][1] = BoundaryCondition::wall();
+        return StaggeredGrid(
+            comm,
+            {Axis::uniform(0, 3, 24), Axis::uniform(0, 1, 10), Axis::uniform(0, 0.5, 4, true)}, b);
+      },
+      {.viscosity = 0.05, .time_step = 0.1},
+      [](const Vec3& x) { return Vec3(0.1 * std::sin(pi * x.y()), 0.02 * std::sin(2 * x.x()), 0); },
+      15);
+  if (Runtime::rank() == 0)
+    std::printf("inflow-outflow channel, 1 vs 2 ranks: largest difference %.2e\n", d);
+  EXPECT_LT(d, 1e-9);
+}
+
 }  // namespace
 }  // namespace shapeflow::flow

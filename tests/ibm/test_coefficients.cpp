@@ -21,8 +21,8 @@ TEST(Coefficients, KnownLoadsByHand) {
   const double d = 0.5, q = 0.5 * 4;  // rho/2 |u|^2 with rho = 1
   const double area = pi * d * d / 4, volume = pi * d * d * d / 8;
   // Drag 3 along u, lift 1 away from the axis (-z for an axis leaning up), torque 0.2 about -y.
-  const Coefficients c = translation_coefficients(Vec3(3, 0, -1), Vec3(0, -0.2, 0), u,
-                                                  axis_at(30), d);
+  const Coefficients c =
+      translation_coefficients(Vec3(3, 0, -1), Vec3(0, -0.2, 0), u, axis_at(30), d);
   EXPECT_NEAR(c.drag, 3 / (q * area), 1e-14);
   EXPECT_NEAR(c.lift, 1 / (q * area), 1e-14);
   EXPECT_NEAR(c.pitching, 0.2 / (q * volume), 1e-14);
