@@ -46,6 +46,9 @@ bench: build
 	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq liggghts >/dev/null)
 	$(BUILD)/bin/bench_shapes --benchmark_counters_tabular=true
 	bash bench/dem_vs_liggghts.sh $(BUILD)
+	$(BUILD)/bin/bench_flow channel 20
+	OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 $(BUILD)/bin/bench_flow channel 20
+	OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 $(BUILD)/bin/bench_flow sphere 20
 
 demo: build
 	bash studies/shapes/run.sh $(BUILD) $(PYTHON)
