@@ -53,7 +53,9 @@ TEST_F(FlowTest, TaylorGreenConvergesAtSecondOrderInSpace) {
   }
 }
 
-// Time: on one grid, against the same grid's solution at a 16 times smaller step.
+// Time: on one grid, the kinetic energy at t = 1 for dt = 1/10, 1/20, 1/40, 1/80; the differences
+// of successive runs fall by 2^p for a scheme of order p (Richardson), whatever the spatial
+// error, which is the same in every run.
 TEST_F(FlowTest, TaylorGreenConvergesAtSecondOrderInTime) {
   const int n = 32;
   const test::TaylorGreen tg{0.1};
@@ -65,12 +67,12 @@ TEST_F(FlowTest, TaylorGreenConvergesAtSecondOrderInTime) {
     for (long s = 0; s < std::lround(1.0 / dt); ++s) flow.step();
     return flow.kinetic_energy();
   };
-  const double reference = run(1.0 / 640);
-  const double e1 = std::abs(run(1.0 / 10) - reference), e2 = std::abs(run(1.0 / 20) - reference),
-               e3 = std::abs(run(1.0 / 40) - reference);
-  std::printf("kinetic energy error at dt = 1/10, 1/20, 1/40: %.3e %.3e %.3e, orders %.2f %.2f\n",
-              e1, e2, e3, std::log2(e1 / e2), std::log2(e2 / e3));
-  EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.2);
+  const double k1 = run(1.0 / 10), k2 = run(1.0 / 20), k3 = run(1.0 / 40), k4 = run(1.0 / 80);
+  const double o1 = std::log2(std::abs(k1 - k2) / std::abs(k2 - k3));
+  const double o2 = std::log2(std::abs(k2 - k3) / std::abs(k3 - k4));
+  std::printf("kinetic energy differences at dt = 1/10 to 1/80: %.3e %.3e %.3e, orders %.2f %.2f\n",
+              std::abs(k1 - k2), std::abs(k2 - k3), std::abs(k3 - k4), o1, o2);
+  EXPECT_NEAR(o2, 2.0, 0.2);
 }
 
 // Plane Poiseuille flow driven by a body force G: u = G / (2 nu) y (H - y). The quadratic wall
