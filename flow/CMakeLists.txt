@@ -7,5 +7,7 @@ add_library(shapeflow_flow
   laplacian.cpp
   convection.cpp
   navier_stokes.cpp
+  outflow.cpp
+  diagnostics.cpp
 )
 target_link_libraries(shapeflow_flow PUBLIC shapeflow_core)

@@ -1,15 +1,13 @@
 #include "flow/convection.hpp"
 
+#include "flow/grid_loops.hpp"
+
 namespace shapeflow::flow {
 
 namespace {
 // Linear interpolation weight of the upper node for x between nodes a and b.
 double weight_upper(double a, double b, double x) {
   return (x - a) / (b - a);
-}
-std::array<int, 3> shifted(std::array<int, 3> n, int d, int by) {
-  n[d] += by;
-  return n;
 }
 }  // namespace
 

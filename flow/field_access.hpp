@@ -4,6 +4,8 @@
 // global vector in place. Both restore the array when they go out of scope.
 #include <petscdmda.h>
 
+#include <array>
+
 #include "core/runtime/petsc_handles.hpp"
 
 namespace shapeflow::flow {

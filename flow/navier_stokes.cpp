@@ -8,25 +8,12 @@
 
 #include "flow/convection.hpp"
 #include "flow/field_access.hpp"
+#include "flow/grid_loops.hpp"
 #include "flow/laplacian.hpp"
 
 namespace shapeflow::flow {
 
 namespace {
-std::array<int, 3> shifted(std::array<int, 3> n, int d, int by) {
-  n[d] += by;
-  return n;
-}
-
-// Calls f(index) for every owned cell index.
-template <class F>
-void for_owned(const StaggeredGrid& grid, F&& f) {
-  const IndexRange& o = grid.owned();
-  for (int k = o.begin[2]; k < o.end[2]; ++k)
-    for (int j = o.begin[1]; j < o.end[1]; ++j)
-      for (int i = o.begin[0]; i < o.end[0]; ++i) f(std::array<int, 3>{i, j, k});
-}
-
 void create_solver(MPI_Comm comm, Mat matrix, const char* prefix, KSPType type, PCType pc,
                    PetscKspHandle& ksp) {
   PETSC_CHECK(KSPCreate(comm, ksp.out()));
@@ -292,151 +279,6 @@ void NavierStokes::step() {
   forcing_before_ = forcing;
 }
 
-double NavierStokes::courant_number(Vec3* where) const {
-  struct {
-    double value;
-    int rank;
-  } local{0, Runtime::rank(grid_.comm())}, largest{};
-  Vec3 at = Vec3::Zero();
-  for (int c = 0; c < 3; ++c) {
-    OwnedField u(grid_.dm(), velocity_[c]);
-    for_owned(grid_, [&](const std::array<int, 3>& n) {
-      const double v = u(n[0], n[1], n[2]);
-      // A NaN counts as an infinite Courant number, so that it is found and located too.
-      const double courant =
-          std::isfinite(v) ? std::abs(v) * settings_.time_step /
-                                 grid_.axis(c).width_wrapped(std::min(n[c], grid_.cells(c) - 1))
-                           : std::numeric_limits<double>::infinity();
-      if (courant > local.value) {
-        local.value = courant;
-        at = grid_.position(c, n[0], n[1], n[2]);
-      }
-    });
-  }
-  MPI_Allreduce(&local, &largest, 1, MPI_DOUBLE_INT, MPI_MAXLOC, grid_.comm());
-  if (where) {
-    *where = at;
-    MPI_Bcast(where->data(), 3, MPI_DOUBLE, largest.rank, grid_.comm());
-  }
-  return largest.value;
-}
-
-// Collective: every rank stops with the same message.
-void NavierStokes::check_stability() const {
-  Vec3 where;
-  const double courant = courant_number(&where);
-  if (courant <= settings_.courant_limit) return;
-  char text[320];
-  std::snprintf(text, sizeof text,
-                "step %ld (t = %.6g): %s at (%.4g, %.4g, %.4g); the flow is unstable: reduce the "
-                "time step (Courant number below 0.5) or refine the grid",
-                steps_, time_,
-                std::isfinite(courant) ? ("Courant number " + std::to_string(courant)).c_str()
-                                       : "a velocity is not finite",
-                where.x(), where.y(), where.z());
-  throw Error(text);
-}
-
-// The convective condition d(u)/dt + U_c d(u)/dn = 0 on outflow sides (U_c: their mean outward
-// velocity), then one uniform correction of the outflow so that as much leaves as enters (the
-// compatibility condition of the pressure equation).
-void NavierStokes::advance_outflow() {
-  const double dt = settings_.time_step;
-  const IndexRange& o = grid_.owned();
-  auto outward = [](int side) { return side == 0 ? -1.0 : 1.0; };
-  auto kind = [&](int d, int side) { return grid_.boundaries().side[d][side].kind; };
-  auto touches = [&](int d, int side) {
-    return side == 0 ? o.begin[d] == 0 : o.end[d] == grid_.cells(d);
-  };
-  auto area = [&](int d, int a, int b) {
-    return grid_.axis((d + 1) % 3).width_wrapped(a) * grid_.axis((d + 2) % 3).width_wrapped(b);
-  };
-  // Net outward flux and outflow area over the owned faces of every side.
-  auto fluxes = [&](double& net, double& outflow_area, double& outflow_flux) {
-    double local[3] = {0, 0, 0};
-    for (int d = 0; d < 3; ++d) {
-      if (grid_.periodic(d)) continue;
-      const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
-      for (int side = 0; side < 2; ++side) {
-        if (!touches(d, side)) continue;
-        for (int a = o.begin[e1]; a < o.end[e1]; ++a)
-          for (int b = o.begin[e2]; b < o.end[e2]; ++b) {
-            const double q = outward(side) * side_normal_[d][side].at(a, b) * area(d, a, b);
-            local[0] += q;
-            if (kind(d, side) == BoundaryKind::outflow) {
-              local[1] += area(d, a, b);
-              local[2] += q;
-            }
-          }
-      }
-    }
-    double all[3];
-    MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_SUM, grid_.comm());
-    net = all[0];
-    outflow_area = all[1];
-    outflow_flux = all[2];
-  };
-  double net, outflow_area, outflow_flux;
-  fluxes(net, outflow_area, outflow_flux);
-  const double convective = std::max(outflow_flux / outflow_area, 0.0);
-  const IndexRange& g = grid_.ghosted();
-  for (int d = 0; d < 3; ++d)
-    for (int side = 0; side < 2; ++side) {
-      if (grid_.periodic(d) || kind(d, side) != BoundaryKind::outflow) continue;
-      LocalField u(grid_.dm(), velocity_[d]);  // collective: on every rank
-      if (!touches(d, side)) continue;
-      fill_boundary_ghosts(d, u);
-      const int e1 = (d + 1) % 3, e2 = (d + 2) % 3, n = grid_.cells(d);
-      const int inner = side == 0 ? 1 : n - 1;
-      const double spacing = grid_.axis(d).width(side == 0 ? 0 : n - 1);
-      for (int a = g.begin[e1]; a < g.end[e1]; ++a)
-        for (int b = g.begin[e2]; b < g.end[e2]; ++b) {
-          std::array<int, 3> at{};
-          at[d] = inner;
-          at[e1] = a;
-          at[e2] = b;
-          double& ub = side_normal_[d][side].at(a, b);
-          ub -= dt * convective * (ub - u.at(at)) / spacing;  // upwind along the outward normal
-        }
-    }
-  fluxes(net, outflow_area, outflow_flux);
-  const double correction = -net / outflow_area;  // outward velocity added on every outflow face
-  for (int d = 0; d < 3; ++d)
-    for (int side = 0; side < 2; ++side) {
-      if (grid_.periodic(d) || kind(d, side) != BoundaryKind::outflow) continue;
-      for (double& v : side_normal_[d][side].values) v += outward(side) * correction;
-      update_known_next_to(d, side);
-    }
-}
-
-// The known part (nu times the weights of prescribed values) of the rows next to side `side` of
-// direction d, after its boundary values changed.
-void NavierStokes::update_known_next_to(int d, int side) {
-  const IndexRange& o = grid_.owned();
-  const int n = grid_.cells(d);
-  const int plane = side == 0 ? 1 : n - 1;
-  LocalField u(grid_.dm(), velocity_[d]);  // collective: before any rank leaves
-  if (plane < o.begin[d] || plane >= o.end[d]) return;
-  fill_boundary_ghosts(d, u);
-  OwnedField known(grid_.dm(), known_[d]);
-  const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
-  for (int a = o.begin[e1]; a < o.end[e1]; ++a)
-    for (int b = o.begin[e2]; b < o.end[e2]; ++b) {
-      std::array<int, 3> at{};
-      at[d] = plane;
-      at[e1] = a;
-      at[e2] = b;
-      const StencilRow r = laplacian_row(grid_, d, at);
-      double sum = 0;
-      for (int e = 0; e < r.size; ++e)
-        if (r.entries[e].known)
-          sum += r.entries[e].weight *
-                 u.at({at[0] + r.entries[e].offset[0], at[1] + r.entries[e].offset[1],
-                       at[2] + r.entries[e].offset[2]});
-      known(at[0], at[1], at[2]) = settings_.viscosity * sum;
-    }
-}
-
 // rhs = (V/dt) u^n - (3/2 N^n - 1/2 N^(n-1)) + nu/2 (L u^n + b) + nu/2 b - V grad p^n + V f,
 // with (nu/2) L u^n = (V/dt) u^n - M u^n from the assembled matrix M = V/dt - nu/2 L.
 void NavierStokes::predict() {
@@ -529,65 +371,6 @@ void NavierStokes::project() {
     }
   }
   PETSC_CHECK(VecAXPY(pressure_, 1.0, phi_));
-}
-
-double NavierStokes::largest_divergence() const {
-  LocalField u0(grid_.dm(), velocity_[0]), u1(grid_.dm(), velocity_[1]),
-      u2(grid_.dm(), velocity_[2]);
-  LocalField* u[3] = {&u0, &u1, &u2};
-  for (int c = 0; c < 3; ++c) fill_boundary_ghosts(c, *u[c]);
-  double largest = 0;
-  for_owned(grid_, [&](const std::array<int, 3>& n) {
-    double div = 0;
-    for (int d = 0; d < 3; ++d)
-      div += (u[d]->at(shifted(n, d, 1)) - u[d]->at(n)) / grid_.axis(d).width_wrapped(n[d]);
-    largest = std::max(largest, std::abs(div));
-  });
-  double all = 0;
-  MPI_Allreduce(&largest, &all, 1, MPI_DOUBLE, MPI_MAX, grid_.comm());
-  return all;
-}
-
-double NavierStokes::kinetic_energy() const {
-  double sum = 0;
-  for (int c = 0; c < 3; ++c) {
-    OwnedField u(grid_.dm(), velocity_[c]), volume(grid_.dm(), volume_[c]);
-    for_owned(grid_, [&](const std::array<int, 3>& n) {
-      if (grid_.boundary_face(c, n[c])) return;
-      sum += 0.5 * u(n[0], n[1], n[2]) * u(n[0], n[1], n[2]) * volume(n[0], n[1], n[2]);
-    });
-  }
-  double all = 0;
-  MPI_Allreduce(&sum, &all, 1, MPI_DOUBLE, MPI_SUM, grid_.comm());
-  return all;
-}
-
-Vec3 NavierStokes::mean_velocity() const {
-  double local[4] = {0, 0, 0, 0}, all[4];
-  for (int c = 0; c < 3; ++c) {
-    OwnedField u(grid_.dm(), velocity_[c]), volume(grid_.dm(), volume_[c]);
-    for_owned(grid_, [&](const std::array<int, 3>& n) {
-      if (grid_.boundary_face(c, n[c])) return;
-      local[c] += u(n[0], n[1], n[2]) * volume(n[0], n[1], n[2]);
-    });
-  }
-  MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_SUM, grid_.comm());
-  const double total = grid_.axis(0).length() * grid_.axis(1).length() * grid_.axis(2).length();
-  return Vec3(all[0], all[1], all[2]) / total;
-}
-
-double NavierStokes::largest_error(const std::function<Vec3(const Vec3&)>& exact) const {
-  double largest = 0;
-  for (int c = 0; c < 3; ++c) {
-    OwnedField u(grid_.dm(), velocity_[c]);
-    for_owned(grid_, [&](const std::array<int, 3>& n) {
-      const double e = u(n[0], n[1], n[2]) - exact(grid_.position(c, n[0], n[1], n[2]))(c);
-      largest = std::max(largest, std::abs(e));
-    });
-  }
-  double all = 0;
-  MPI_Allreduce(&largest, &all, 1, MPI_DOUBLE, MPI_MAX, grid_.comm());
-  return all;
 }
 
 }  // namespace shapeflow::flow
