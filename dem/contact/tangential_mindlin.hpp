@@ -29,9 +29,17 @@ inline Vec3 mindlin_tangential_force(double stiffness, double friction, const Ve
   // Into the current contact plane, keeping the length (squared norms: one root instead of two).
   const double length2 = force.squaredNorm();
   if (length2 > 0) {
-    force -= force.dot(normal) * normal;
-    const double projected2 = force.squaredNorm();
-    if (projected2 > 0) force *= std::sqrt(length2 / projected2);
+    const double along = force.dot(normal);
+    force -= along * normal;
+    // The length is restored by sqrt(length2 / projected2) = (1 - eps)^(-1/2), eps the share of
+    // the squared length the projection removed. In a lasting contact the plane turns little
+    // and eps is tiny: there 1 + eps/2 + 3 eps^2/8 is the factor to rounding (the next term,
+    // 5 eps^3/16, is below 1e-17 for eps < 1e-6), without a root and a division.
+    const double eps = along * along / length2;
+    if (eps < 1e-6)
+      force *= 1 + eps * (0.5 + 0.375 * eps);
+    else if (eps < 1)
+      force *= std::sqrt(1 / (1 - eps));
   }
   force -= stiffness * dt * tangential_velocity;
   const double cap = friction * normal_force;
