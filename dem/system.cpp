@@ -180,16 +180,24 @@ void DemSystem::contact(const Law& law, NeighbourPair& pair, Tally& tally) {
   const int i = SpheresOnly ? a : subs_.owner[a];
   const int j = SpheresOnly ? b : subs_.owner[b];
   const Vec3 n = d * (1.0 / distance);  // from j to i
-  Vec3 arm_i = -(ra - 0.5 * overlap) * n;
-  Vec3 arm_j = (rb - 0.5 * overlap) * n;
-  if constexpr (!SpheresOnly) {
-    arm_i += subs_.arm[a];
-    arm_j += subs_.arm[b];
+  // The contact point's arms from the centres of mass; for spheres they lie along n, so that
+  // omega x arm and arm x f take one cross product each for both particles.
+  const double reach_i = ra - 0.5 * overlap, reach_j = rb - 0.5 * overlap;
+  Vec3 v_rel;
+  Vec3 arm_i, arm_j;
+  if constexpr (SpheresOnly) {
+    v_rel = particles.velocity[i] - particles.velocity[j] -
+            (reach_i * omega_[i] + reach_j * omega_[j]).cross(n);
+  } else {
+    arm_i = subs_.arm[a] - reach_i * n;
+    arm_j = subs_.arm[b] + reach_j * n;
+    v_rel = particles.velocity[i] + omega_[i].cross(arm_i) - particles.velocity[j] -
+            omega_[j].cross(arm_j);
   }
-  const Vec3 v_rel = particles.velocity[i] + omega_[i].cross(arm_i) - particles.velocity[j] -
-                     omega_[j].cross(arm_j);
-  const int ti = particles.type[i], tj = particles.type[j];
-  const PairProperties& pp = type_pairs_[ti * types_.size() + tj];
+  // One particle type (the common case) needs no look-up of the two types.
+  const std::size_t nt = types_.size();
+  const int ti = nt == 1 ? 0 : particles.type[i], tj = nt == 1 ? 0 : particles.type[j];
+  const PairProperties& pp = type_pairs_[ti * nt + tj];
   ContactState s;
   s.overlap = overlap;
   s.overlap_rate = -v_rel.dot(n);
@@ -204,8 +212,14 @@ void DemSystem::contact(const Law& law, NeighbourPair& pair, Tally& tally) {
   const Vec3 f = fn * n + ft;
   particles.force[i] += f;
   particles.force[j] -= f;
-  particles.torque[i] += arm_i.cross(f);  // paper eq 9
-  particles.torque[j] -= arm_j.cross(f);
+  if constexpr (SpheresOnly) {  // paper eq 9 with arms -reach_i n and reach_j n
+    const Vec3 nf = n.cross(ft);
+    particles.torque[i] -= reach_i * nf;
+    particles.torque[j] -= reach_j * nf;
+  } else {
+    particles.torque[i] += arm_i.cross(f);  // paper eq 9
+    particles.torque[j] -= arm_j.cross(f);
+  }
   tally.elastic += 0.4 * fn * overlap;
   ++tally.contacts;
 }

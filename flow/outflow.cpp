@@ -116,5 +116,4 @@ void NavierStokes::update_known_next_to(int d, int side) {
     }
 }
 
-
 }  // namespace shapeflow::flow

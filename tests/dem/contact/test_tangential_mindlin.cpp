@@ -66,5 +66,33 @@ TEST(TangentialMindlin, NoEnergyGainAtAnyAngle) {
   EXPECT_LE(kinetic_energy(r.velocity, r.omega), kinetic_energy(v, w) * (1 + 1e-9));
 }
 
+// Two frictional spheres in an oblique, spinning collision: the contact forces are equal and
+// opposite and act at the contact point, so linear momentum and angular momentum about the
+// origin (orbital plus spin) are conserved to rounding through the impact (Newton's third law and
+// paper eq 9), and the pair gains no energy; with sliding and sticking both present.
+TEST(TangentialMindlin, PairImpactConservesMomentaWithoutEnergyGain) {
+  auto system = test::sphere_system(test::glass(0.7, 0.3), "walton_braun", 1e-8, false);
+  const double r = test::radius;
+  system->particles.add(0, 0, Vec3(0, 0, 0), Vec3(0.3, 0.1, 0), Quat::Identity());
+  system->particles.add(1, 0, Vec3(2.001 * r, 0.6 * r, 0.2 * r), Vec3(-0.2, 0, 0.05),
+                        Quat::Identity());
+  system->particles.omega_body[0] = Vec3(0, 0, 40);
+  system->particles.omega_body[1] = Vec3(10, -30, 0);
+  system->initialise();
+  const Energies before = system->energies();
+  ASSERT_GT(test::run_through_contact(*system), 10);
+  const Energies after = system->energies();
+  const double p_scale = before.momentum.norm(), l_scale = before.angular_momentum.norm();
+  std::printf(
+      "pair impact: momentum change %.1e, angular momentum change %.1e (relative), kinetic "
+      "energy after / before %.4f\n",
+      (after.momentum - before.momentum).norm() / p_scale,
+      (after.angular_momentum - before.angular_momentum).norm() / l_scale,
+      (after.translational + after.rotational) / (before.translational + before.rotational));
+  EXPECT_LT((after.momentum - before.momentum).norm(), 1e-12 * p_scale);
+  EXPECT_LT((after.angular_momentum - before.angular_momentum).norm(), 1e-9 * l_scale);
+  EXPECT_LT(after.translational + after.rotational, before.translational + before.rotational);
+}
+
 }  // namespace
 }  // namespace shapeflow::dem
