@@ -17,7 +17,7 @@
 // number of markers per kernel support, beyond 2 when markers are denser than the grid: the
 // forcing then diverges (tests/ibm/test_direct_forcing.cpp).
 // The force on the body is -rho sum G_l (the momentum the forcing gave the fluid, per unit
-// time) plus rho d/dt of the momentum of the fluid inside the body (Uhlmann 2005, eq 32).
+// time) plus rho d/dt of the momentum of the fluid inside the body (Uhlmann 2005).
 #include <memory>
 
 #include "flow/navier_stokes.hpp"
