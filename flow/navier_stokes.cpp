@@ -293,30 +293,27 @@ void NavierStokes::predict() {
   for (int c = 0; c < 3; ++c) {
     PETSC_CHECK(MatMult(momentum_[c], velocity_[c], work_));
     OwnedField rhs(grid_.dm(), rhs_[c]), mu(grid_.dm(), work_), known(grid_.dm(), known_[c]),
-        volume(grid_.dm(), volume_[c]), old(grid_.dm(), convection_old_[c]);
+        volume(grid_.dm(), volume_[c]), old(grid_.dm(), convection_old_[c]),
+        tilde(grid_.dm(), explicit_[c]);
     for_owned(grid_, [&](const std::array<int, 3>& n) {
       const double V = volume(n[0], n[1], n[2]);
       const double un = u[c]->at(n);
       if (grid_.boundary_face(c, n[c])) {
         rhs(n[0], n[1], n[2]) = V / dt * un;
+        tilde(n[0], n[1], n[2]) = un;
         return;
       }
       const double N = convection_at(grid_, c, n, view);
       const double previous = steps_ == 0 ? N : old(n[0], n[1], n[2]);
       old(n[0], n[1], n[2]) = N;
       const double grad_p = (p.at(n) - p.at(shifted(n, c, -1))) / grid_.control_width(c, c, n[c]);
-      rhs(n[0], n[1], n[2]) = 2 * V / dt * un - mu(n[0], n[1], n[2]) + known(n[0], n[1], n[2]) -
-                              (1.5 * N - 0.5 * previous) - V * grad_p + V * settings_.body_force(c);
+      const double r = 2 * V / dt * un - mu(n[0], n[1], n[2]) + known(n[0], n[1], n[2]) -
+                       (1.5 * N - 0.5 * previous) - V * grad_p + V * settings_.body_force(c);
+      rhs(n[0], n[1], n[2]) = r;
+      // The explicit predictor u~ = u^n + dt/V (the whole right-hand side with the viscous term
+      // at u^n) = u^n + dt/V (rhs - M u^n), for forcing that must see this step's tendency.
+      tilde(n[0], n[1], n[2]) = un + dt / V * (r - mu(n[0], n[1], n[2]));
     });
-  }
-  // The explicit predictor u~ = u^n + dt/V (all the right-hand side with the viscous term at
-  // u^n) = dt/V (rhs + V/dt u^n - M u^n), for forcing that must see this step's tendency.
-  for (int c = 0; c < 3; ++c) {
-    PETSC_CHECK(MatMult(momentum_[c], velocity_[c], work_));
-    PETSC_CHECK(VecWAXPY(explicit_[c], -1.0, work_, rhs_[c]));
-    PETSC_CHECK(VecPointwiseDivide(explicit_[c], explicit_[c], volume_[c]));
-    PETSC_CHECK(VecScale(explicit_[c], dt));
-    PETSC_CHECK(VecAXPY(explicit_[c], 1.0, velocity_[c]));
   }
   const double forcing_started = MPI_Wtime();
   add_body_forcing();

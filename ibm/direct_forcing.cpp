@@ -2,6 +2,8 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -99,13 +101,23 @@ Vec3 DirectForcing::momentum_inside(Vec3* angular) const {
   const Vec3 reach = body_.shape->half_extent().norm() * Vec3::Ones();
   const flow::IndexRange& o = grid().owned();
   for (int c = 0; c < 3; ++c) {
+    // Only the owned nodes within the body's bounding box (its nodes are monotone per direction).
+    std::array<int, 3> lo, hi;
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = o.end[d];
+      hi[d] = o.begin[d];
+      for (int i = o.begin[d]; i < o.end[d]; ++i)
+        if (std::abs(grid().node(c, d, i) - body_.centre(d)) <= reach(d)) {
+          lo[d] = std::min(lo[d], i);
+          hi[d] = std::max(hi[d], i + 1);
+        }
+    }
     const flow::OwnedField u(grid().dm(), velocity(c));
-    for (int k = o.begin[2]; k < o.end[2]; ++k)
-      for (int j = o.begin[1]; j < o.end[1]; ++j)
-        for (int i = o.begin[0]; i < o.end[0]; ++i) {
+    for (int k = lo[2]; k < hi[2]; ++k)
+      for (int j = lo[1]; j < hi[1]; ++j)
+        for (int i = lo[0]; i < hi[0]; ++i) {
           const Vec3 x = grid().position(c, i, j, k);
-          if (((x - body_.centre).cwiseAbs() - reach).maxCoeff() > 0 || !body_.contains(x))
-            continue;
+          if (!body_.contains(x)) continue;
           double volume = 1;
           const int n[3] = {i, j, k};
           for (int d = 0; d < 3; ++d) volume *= grid().control_width(c, d, n[d]);
