@@ -13,6 +13,7 @@
 
 #include "core/shapes/primitives.hpp"
 #include "ibm/direct_forcing.hpp"
+#include "periodic_cube.hpp"
 
 namespace shapeflow::ibm {
 namespace test {
@@ -23,12 +24,7 @@ struct ArrayResult {
 
 inline ArrayResult sphere_array(int per_diameter, double box, int steps) {
   const double d = 1, h = d / per_diameter, nu = 1, G = 0.01;
-  const int n = int(std::lround(box / h));
-  const flow::StaggeredGrid grid(PETSC_COMM_WORLD,
-                                 {flow::Axis::uniform(-box / 2, box / 2, n, true),
-                                  flow::Axis::uniform(-box / 2, box / 2, n, true),
-                                  flow::Axis::uniform(-box / 2, box / 2, n, true)},
-                                 flow::Boundaries::all_periodic());
+  const flow::StaggeredGrid grid = periodic_cube(PETSC_COMM_WORLD, box, h);
   // Markers retracted by 0.3 h (Breugem 2012).
   ImmersedBody body = ImmersedBody::of(std::make_shared<Sphere>(d / 2), h, 0.3 * h);
   // Stokes flow (Re = U d / nu about 0.015): the forcing enters the implicit viscous solve, so

@@ -11,6 +11,7 @@
 
 #include "core/shapes/primitives.hpp"
 #include "ibm/direct_forcing.hpp"
+#include "periodic_cube.hpp"
 
 namespace shapeflow::ibm {
 namespace {
@@ -18,13 +19,7 @@ namespace {
 constexpr double h = 1.0 / 8, U = 1.0;
 
 flow::StaggeredGrid periodic_box(MPI_Comm comm) {
-  const double L = 3;
-  const int n = int(L / h);
-  return flow::StaggeredGrid(
-      comm,
-      {flow::Axis::uniform(-L / 2, L / 2, n, true), flow::Axis::uniform(-L / 2, L / 2, n, true),
-       flow::Axis::uniform(-L / 2, L / 2, n, true)},
-      flow::Boundaries::all_periodic());
+  return test::periodic_cube(comm, 3.0, h);
 }
 
 struct Outcome {

@@ -8,6 +8,7 @@
 #include "core/runtime/runtime.hpp"
 #include "core/shapes/primitives.hpp"
 #include "ibm/direct_forcing.hpp"
+#include "periodic_cube.hpp"
 
 namespace shapeflow::ibm {
 namespace {
@@ -18,13 +19,8 @@ struct Loads {
 };
 
 Loads run(MPI_Comm comm) {
-  const double h = 1.0 / 8, L = 3;
-  const int n = int(L / h);
-  const flow::StaggeredGrid grid(
-      comm,
-      {flow::Axis::uniform(-L / 2, L / 2, n, true), flow::Axis::uniform(-L / 2, L / 2, n, true),
-       flow::Axis::uniform(-L / 2, L / 2, n, true)},
-      flow::Boundaries::all_periodic());
+  const double h = 1.0 / 8;
+  const flow::StaggeredGrid grid = test::periodic_cube(comm, 3.0, h);
   ImmersedBody body = ImmersedBody::of(std::make_shared<Sphere>(0.5), h, 0.3 * h);
   body.centre = Vec3(0.05, -0.02, 0.03);  // off the grid's symmetry, so that torques arise
   DirectForcing solver(grid, {.viscosity = 0.05, .time_step = 0.05}, body, "roma3", {});

@@ -9,18 +9,14 @@
 
 #include "core/shapes/primitives.hpp"
 #include "ibm/direct_forcing.hpp"
+#include "periodic_cube.hpp"
 
 namespace shapeflow::ibm {
 namespace {
 
 TEST(RotatingSphere, TorqueMatchesStokes) {
   const double d = 1, a = d / 2, h = d / 16, nu = 1, omega = 0.1, box = 4;
-  const int n = int(std::lround(box / h));
-  const flow::StaggeredGrid grid(PETSC_COMM_WORLD,
-                                 {flow::Axis::uniform(-box / 2, box / 2, n, true),
-                                  flow::Axis::uniform(-box / 2, box / 2, n, true),
-                                  flow::Axis::uniform(-box / 2, box / 2, n, true)},
-                                 flow::Boundaries::all_periodic());
+  const flow::StaggeredGrid grid = test::periodic_cube(PETSC_COMM_WORLD, box, h);
   ImmersedBody body = ImmersedBody::of(std::make_shared<Sphere>(a), h, 0.3 * h);
   body.angular_velocity = Vec3(0, 0, omega);
   DirectForcing solver(grid, {.viscosity = nu, .time_step = 8 * h * h / nu}, body, "roma3", {});
