@@ -16,3 +16,5 @@ add_library(shapeflow_dem
   dem_output.cpp
 )
 target_link_libraries(shapeflow_dem PUBLIC shapeflow_core)
+# The contact loop takes square roots of values it has checked: no errno branch around each.
+set_source_files_properties(system.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -1,20 +1,10 @@
 #include "dem/rotation/rotation_integrator.hpp"
 
-#include <cmath>
-
 #include "core/input/did_you_mean.hpp"
 #include "dem/rotation/seelen_2016.hpp"
 #include "dem/rotation/zhao_van_wachem_2013.hpp"
 
 namespace shapeflow::dem {
-
-Quat rotation_quaternion(const Vec3& omega, double h) {
-  const double magnitude = omega.norm();
-  if (magnitude == 0.0) return Quat::Identity();
-  const double angle = magnitude * h;
-  const Vec3 axis = std::sin(angle) / magnitude * omega;
-  return Quat(std::cos(angle), axis.x(), axis.y(), axis.z());
-}
 
 Vec3 RotationIntegrator::initial_omega(const RotationState& s, const Vec3&, const Vec3&,
                                        double) const {

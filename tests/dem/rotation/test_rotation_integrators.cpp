@@ -33,6 +33,20 @@ Vec3 angular_momentum_world(const Quat& q, const Vec3& w) {
   return q * inertia.cwiseProduct(w);
 }
 
+TEST(RotationIntegrators, SmallAngleSeriesIsTheClosedFormToRounding) {
+  // The quaternion [cos x, sin x w/|w|] with x = |w| h, by its definition, on both sides of the
+  // switch to the Taylor series at x = 1e-2 and at the angles of real steps (1e-8 to 1e-3).
+  const Vec3 direction = Vec3(0.3, -2.0, 0.7).normalized();
+  for (double x : {0.0, 1e-8, 1e-5, 1e-3, 5e-3, 0.99e-2, 1.01e-2, 0.1, 1.0}) {
+    const double h = 2.5e-6, magnitude = x / h;
+    const Quat q = rotation_quaternion(magnitude * direction, h);
+    const Vec3 axis = std::sin(x) * direction;
+    EXPECT_NEAR(q.w(), std::cos(x), 2e-16) << "x = " << x;
+    EXPECT_NEAR((q.vec() - axis).norm(), 0.0, 2e-16 * std::max(1.0, x / 1e-2)) << "x = " << x;
+    EXPECT_NEAR(q.norm(), 1.0, 3e-16) << "x = " << x;
+  }
+}
+
 TEST(RotationIntegrators, QuaternionStaysUnitOverAMillionSteps) {
   for (const auto& name : rotation_integrator_names()) {
     const auto scheme = make_rotation_integrator(name);
