@@ -27,7 +27,8 @@ struct DemOptions {
 // Memory held per particle by the particle arrays, the sub-spheres and the neighbour list.
 double bytes_per_particle(const dem::DemSystem& s) {
   const std::size_t n = std::max<std::size_t>(s.particles.size(), 1);
-  const double particles = 8.0 * 3 * 8 + 4 * 8 + 8 + 4;  // 8 Vec3, a quaternion, id, type
+  const double particles = 8.0 * 3 * (s.particles.has_external_loads() ? 8 : 6) + 4 * 8 + 8 +
+                           4;  // Vec3 fields, a quaternion, id, type
   std::size_t subs = 0;
   for (std::size_t p = 0; p < s.particles.size(); ++p)
     subs += s.types()[s.particles.type[p]].spheres.size();

@@ -70,8 +70,9 @@ void DemSystem::initialise() {
     const auto& t = types_[particles.type[p]];
     if (t.is_sphere) continue;
     RotationState s{particles.orientation[p], particles.omega_body[p]};
-    particles.omega_body[p] =
-        rotation_->initial_omega(s, t.inertia, particles.external_torque[p], settings_.time_step);
+    const Vec3 torque =
+        particles.has_external_loads() ? particles.external_torque[p] : Vec3(Vec3::Zero());
+    particles.omega_body[p] = rotation_->initial_omega(s, t.inertia, torque, settings_.time_step);
   }
 }
 
@@ -114,11 +115,16 @@ void DemSystem::refresh_particles() {
     return any_periodic_ ? domain_.minimum_image(centre - reference[a]).squaredNorm()
                          : (centre - reference[a]).squaredNorm();
   };
+  const bool external = particles.has_external_loads();
   std::size_t a = 0;
   for (std::size_t p = 0; p < n; ++p) {
     const auto& t = types_[particles.type[p]];
-    particles.force[p] = t.mass * settings_.gravity + particles.external_force[p];
-    particles.torque[p] = particles.external_torque[p];
+    particles.force[p] = t.mass * settings_.gravity;
+    particles.torque[p] = Vec3::Zero();
+    if (external) {
+      particles.force[p] += particles.external_force[p];
+      particles.torque[p] = particles.external_torque[p];
+    }
     if (t.is_sphere) {  // one sphere at the centre of mass: its arm stays zero
       if (!spheres_only) omega_world_[p] = particles.omega_body[p];
       subs_.centre[a] = particles.position[p];
@@ -319,8 +325,10 @@ void DemSystem::sort_particles() {
   permute(particles.omega_body);
   permute(particles.force);
   permute(particles.torque);
-  permute(particles.external_force);
-  permute(particles.external_torque);
+  if (particles.has_external_loads()) {
+    permute(particles.external_force);
+    permute(particles.external_torque);
+  }
   ++sort_count_;
 }
 
@@ -500,7 +508,7 @@ bool DemSystem::conserves_energy() const {
   // Falling through a periodic direction gains potential energy without bound.
   for (int k = 0; k < 3; ++k)
     if (domain_.periodic[k] && settings_.gravity(k) != 0) return false;
-  for (std::size_t p = 0; p < particles.size(); ++p)
+  for (std::size_t p = 0; p < particles.size() && particles.has_external_loads(); ++p)
     if (particles.external_force[p].squaredNorm() > 0 ||
         particles.external_torque[p].squaredNorm() > 0)
       return false;
