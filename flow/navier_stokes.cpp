@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 #include "core/runtime/runtime.hpp"
 
@@ -252,14 +253,23 @@ void NavierStokes::assemble_poisson_matrix() {
   PETSC_CHECK(MatNullSpaceCreate(grid_.comm(), PETSC_TRUE, 0, nullptr, &constants));
   PETSC_CHECK(MatSetNullSpace(poisson_matrix_, constants));
   PETSC_CHECK(MatNullSpaceDestroy(&constants));
-  // BoomerAMG's default strength threshold (0.25) suits 2D; 0.5 is hypre's advice for 3D
-  // Laplacians (fewer, sparser levels: 20% less time per solve here). Options given take over.
-  PetscBool given = PETSC_FALSE;
-  PETSC_CHECK(PetscOptionsHasName(nullptr, nullptr, "-poisson_pc_hypre_boomeramg_strong_threshold",
-                                  &given));
-  if (!given)
-    PETSC_CHECK(
-        PetscOptionsSetValue(nullptr, "-poisson_pc_hypre_boomeramg_strong_threshold", "0.5"));
+  // BoomerAMG for the 7-point Laplacian of a stretched 3D grid, hypre's advice for 3D problems:
+  // HMIS coarsening with extended+i interpolation truncated to 4 entries per row keeps the coarse
+  // operators sparse (PETSc's defaults, Falgout coarsening and classical interpolation, make them
+  // dense). On the sphere benchmark (390k cells, 2 ranks) the solve takes 1.5e-6 s per cell-step
+  // with these, 3.0e-6 with the defaults and strength 0.5, for 8.4 and 8.9 iterations. Options
+  // given on the command line or in PETSC_OPTIONS take over.
+  const std::pair<const char*, const char*> amg_defaults[] = {
+      {"-poisson_pc_hypre_boomeramg_coarsen_type", "HMIS"},
+      {"-poisson_pc_hypre_boomeramg_interp_type", "ext+i"},
+      {"-poisson_pc_hypre_boomeramg_P_max", "4"},
+      {"-poisson_pc_hypre_boomeramg_strong_threshold", "0.25"},
+  };
+  for (const auto& [name, value] : amg_defaults) {
+    PetscBool given = PETSC_FALSE;
+    PETSC_CHECK(PetscOptionsHasName(nullptr, nullptr, name, &given));
+    if (!given) PETSC_CHECK(PetscOptionsSetValue(nullptr, name, value));
+  }
   create_solver(grid_.comm(), poisson_matrix_, "poisson_", KSPCG, structured ? PCPFMG : PCHYPRE,
                 poisson_solver_);
 }
