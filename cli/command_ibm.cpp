@@ -9,6 +9,8 @@
 #include <deque>
 #include <fstream>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "cli/command.hpp"
 #include "core/error.hpp"
@@ -110,6 +112,14 @@ int run_ibm(const CommonOptions& options) {
   }
   std::deque<Sample> samples;
   const double dt = solver.settings().time_step;
+  std::vector<std::string> field_files;
+  auto write_fields = [&] {
+    const std::string name = fmt::format("fields_{:06d}.h5", solver.step_count());
+    solver.write_fields(dir / name);
+    field_files.push_back(name);
+    field_files.push_back(fmt::format("fields_{:06d}.xmf", solver.step_count()));
+  };
+  const long fields_every = p.fields_every > 0 ? std::max(1L, std::lround(p.fields_every / dt)) : 0;
   const long total = std::lround(p.end_time / dt);
   Progress progress("ibm", total);
   bool converged = false;
@@ -143,9 +153,13 @@ int run_ibm(const CommonOptions& options) {
         break;
       }
     }
+    if (fields_every && solver.step_count() % fields_every == 0) write_fields();
     progress.update(solver.step_count(), t);
   }
   progress.finish();
+  if (field_files.empty() ||
+      !field_files.back().ends_with(fmt::format("{:06d}.xmf", solver.step_count())))
+    write_fields();  // the final field, unless just written
   if (csv.is_open()) {
     csv.close();
     commit_partial(dir / "forces.csv");
@@ -187,7 +201,9 @@ int run_ibm(const CommonOptions& options) {
       timings.total() / (double(grid.cell_count()) * std::max(1L, solver.step_count()));
   summary["poisson_iterations_per_step"] =
       double(timings.poisson_iterations) / std::max(1L, solver.step_count());
-  summary["files"] = {"forces.csv"};
+  Json files = Json::array({"forces.csv"});
+  for (const auto& f : field_files) files.push_back(f);
+  summary["files"] = files;
   if (Runtime::rank() == 0) write_summary(dir, summary);
   spdlog::info(
       "{}: C_D = {:.4f}, C_L = {:.4f}, C_T = {:.4f}, C_R = {:.4f} after t = {:.3g} ({} "

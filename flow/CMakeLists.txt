@@ -9,5 +9,6 @@ add_library(shapeflow_flow
   navier_stokes.cpp
   outflow.cpp
   diagnostics.cpp
+  field_output.cpp
 )
 target_link_libraries(shapeflow_flow PUBLIC shapeflow_core)

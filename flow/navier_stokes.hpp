@@ -10,6 +10,7 @@
 // the PETSc options database under the prefixes velocity_ and poisson_
 // (e.g. -poisson_ksp_rtol 1e-10, -poisson_pc_hypre_type boomeramg).
 #include <array>
+#include <filesystem>
 #include <functional>
 
 #include "core/math.hpp"
@@ -73,6 +74,9 @@ class NavierStokes {
   double kinetic_energy() const;
   // The volume average of each component over the domain (a bulk or superficial velocity).
   Vec3 mean_velocity() const;
+  // A snapshot for ParaView: velocity (at the cell centres), pressure and vorticity in an HDF5
+  // file, and an XDMF file of the same name beside it. Collective (flow/field_output.cpp).
+  void write_fields(const std::filesystem::path& h5_path) const;
   // The largest |u_c - exact_c| over the unknowns of all components (for tests).
   double largest_error(const std::function<Vec3(const Vec3&)>& exact) const;
 

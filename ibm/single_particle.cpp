@@ -91,6 +91,13 @@ void declare_ibm_keys(Schema& s, const CaseFile& file) {
       .at_least(1)
       .by_default(std::int64_t{1})
       .describe("steps between lines of forces.csv");
+  s.real("output.fields_every")
+      .at_least(0)
+      .with_unit("d_eq/U")
+      .by_default(0.0)
+      .describe(
+          "time between field snapshots (fields_NNNNNN.h5 + .xmf: velocity, pressure, "
+          "vorticity); 0: only the final field");
 }
 
 SingleParticle build_single_particle(const Case& c, MPI_Comm comm) {
@@ -164,6 +171,7 @@ SingleParticle build_single_particle(const Case& c, MPI_Comm comm) {
   p.steady_window = c.real("run.steady_window") * (p.rotation ? 1.0 : d);
   p.steady_tolerance = c.real("run.steady_tolerance");
   p.output_every = long(c.integer("output.forces_every"));
+  p.fields_every = c.real("output.fields_every") * (p.rotation ? 1.0 : d);
   return p;
 }
 

@@ -1,7 +1,9 @@
 shapeflow_test(test_flow_unit LABELS unit RANKS 1 LIBRARIES shapeflow_flow SOURCES
-  test_navier_stokes.cpp)
+  test_navier_stokes.cpp
+  test_field_output.cpp)
 
 shapeflow_test(test_flow_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_flow SOURCES
-  test_navier_stokes_mpi.cpp)
+  test_navier_stokes_mpi.cpp
+  test_field_output.cpp)
 
 shapeflow_test(test_flow_axis LABELS unit LIBRARIES shapeflow_flow SOURCES test_axis.cpp)
