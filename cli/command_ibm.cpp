@@ -15,6 +15,7 @@
 #include "cli/command.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/hdf5_file.hpp"
 #include "core/io/summary_json.hpp"
 #include "core/runtime/progress.hpp"
 #include "core/runtime/runtime.hpp"
@@ -79,7 +80,39 @@ bool steady(const WindowStats& previous, const WindowStats& last, double toleran
   return change < tolerance * scale;
 }
 
-int run_ibm(const CommonOptions& options) {
+struct IbmOptions {
+  CommonOptions common;
+  std::string restart;
+};
+
+// The flow's state, the coefficient samples of the averaging windows, and the case.
+void write_ibm_checkpoint(const std::filesystem::path& path, const ibm::DirectForcing& solver,
+                          const std::deque<Sample>& samples, const std::string& case_text) {
+  Hdf5Writer h5(path, PETSC_COMM_WORLD);
+  h5.attribute("case", case_text);
+  solver.write_state(h5);
+  std::vector<double> rows;
+  if (Runtime::rank() == 0)
+    for (const auto& s : samples)
+      rows.insert(rows.end(), {s.time, s.c.drag, s.c.lift, s.c.pitching, s.c.rotational});
+  h5.write_rows("/samples", rows, 5);
+  h5.close();
+}
+
+std::deque<Sample> read_ibm_checkpoint(const std::filesystem::path& path,
+                                       ibm::DirectForcing& solver) {
+  solver.read_state(path);
+  const Hdf5Dataset rows = read_hdf5_dataset(path, "/samples");
+  std::deque<Sample> samples;
+  for (std::size_t r = 0; r + 5 <= rows.values.size(); r += 5) {
+    const double* v = &rows.values[r];
+    samples.push_back({v[0], {v[1], v[2], v[3], v[4]}});
+  }
+  return samples;
+}
+
+int run_ibm(const IbmOptions& ibm_options) {
+  const CommonOptions& options = ibm_options.common;
   const auto start = std::chrono::steady_clock::now();
   const CaseFile file = CaseFile::load(options.case_file, options.overrides);
   Schema schema;
@@ -94,6 +127,14 @@ int run_ibm(const CommonOptions& options) {
   ibm::DirectForcing& solver = *p.solver;
   const flow::StaggeredGrid& grid = *p.grid;
 
+  std::deque<Sample> samples;
+  if (!ibm_options.restart.empty()) {
+    if (!std::filesystem::exists(ibm_options.restart))
+      throw InputError("--restart " + ibm_options.restart + ": no such file");
+    samples = read_ibm_checkpoint(ibm_options.restart, solver);
+    spdlog::info("restarted from {} at t = {:.6g} (step {})", ibm_options.restart, solver.time(),
+                 solver.step_count());
+  }
   const auto dir = prepare_output_dir(options);
   spdlog::info(
       "{} at Re = {:g}{}: grid {} x {} x {} = {} cells (d_eq/h = {:g}, largest growth "
@@ -110,8 +151,10 @@ int run_ibm(const CommonOptions& options) {
     csv.open(partial_path(dir / "forces.csv"));
     csv << "time,Fx,Fy,Fz,Tx,Ty,Tz,CD,CL,CT,CR,slip,poisson_iterations\n";
   }
-  std::deque<Sample> samples;
   const double dt = solver.settings().time_step;
+  const std::string case_text = c.resolved_toml();
+  const long checkpoint_every =
+      p.checkpoint_every > 0 ? std::max(1L, std::lround(p.checkpoint_every / dt)) : 0;
   std::vector<std::string> field_files;
   auto write_fields = [&] {
     const std::string name = fmt::format("fields_{:06d}.h5", solver.step_count());
@@ -121,7 +164,8 @@ int run_ibm(const CommonOptions& options) {
   };
   const long fields_every = p.fields_every > 0 ? std::max(1L, std::lround(p.fields_every / dt)) : 0;
   const long total = std::lround(p.end_time / dt);
-  Progress progress("ibm", total);
+  const long first_step = solver.step_count();
+  Progress progress("ibm", total - first_step);
   bool converged = false;
   WindowStats previous, last;
   while (solver.step_count() < total) {
@@ -154,12 +198,15 @@ int run_ibm(const CommonOptions& options) {
       }
     }
     if (fields_every && solver.step_count() % fields_every == 0) write_fields();
-    progress.update(solver.step_count(), t);
+    if (checkpoint_every && solver.step_count() % checkpoint_every == 0)
+      write_ibm_checkpoint(dir / "checkpoint.h5", solver, samples, case_text);
+    progress.update(solver.step_count() - first_step, t);
   }
   progress.finish();
   if (field_files.empty() ||
       !field_files.back().ends_with(fmt::format("{:06d}.xmf", solver.step_count())))
     write_fields();  // the final field, unless just written
+  write_ibm_checkpoint(dir / "checkpoint.h5", solver, samples, case_text);
   if (csv.is_open()) {
     csv.close();
     commit_partial(dir / "forces.csv");
@@ -201,7 +248,8 @@ int run_ibm(const CommonOptions& options) {
       timings.total() / (double(grid.cell_count()) * std::max(1L, solver.step_count()));
   summary["poisson_iterations_per_step"] =
       double(timings.poisson_iterations) / std::max(1L, solver.step_count());
-  Json files = Json::array({"forces.csv"});
+  summary["restarted_from"] = ibm_options.restart;
+  Json files = Json::array({"forces.csv", "checkpoint.h5"});
   for (const auto& f : field_files) files.push_back(f);
   summary["files"] = files;
   if (Runtime::rank() == 0) write_summary(dir, summary);
@@ -219,8 +267,10 @@ int run_ibm(const CommonOptions& options) {
 Command register_ibm_command(CLI::App& app) {
   auto* command =
       app.add_subcommand("ibm", "one resolved DNS of a particle: drag, lift and torques");
-  auto options = std::make_shared<CommonOptions>();
-  add_common_options(*command, *options);
+  auto options = std::make_shared<IbmOptions>();
+  add_common_options(*command, options->common);
+  command->add_option("--restart", options->restart,
+                      "continue from a checkpoint.h5 of the same case (any number of ranks)");
   return {command, [options] { return run_ibm(*options); }};
 }
 

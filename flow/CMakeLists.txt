@@ -10,5 +10,6 @@ add_library(shapeflow_flow
   outflow.cpp
   diagnostics.cpp
   field_output.cpp
+  checkpoint.cpp
 )
 target_link_libraries(shapeflow_flow PUBLIC shapeflow_core)

@@ -17,6 +17,10 @@
 #include "core/runtime/petsc_handles.hpp"
 #include "flow/staggered_grid.hpp"
 
+namespace shapeflow {
+class Hdf5Writer;
+}
+
 namespace shapeflow::flow {
 
 struct FlowSettings {
@@ -77,6 +81,11 @@ class NavierStokes {
   // A snapshot for ParaView: velocity (at the cell centres), pressure and vorticity in an HDF5
   // file, and an XDMF file of the same name beside it. Collective (flow/field_output.cpp).
   void write_fields(const std::filesystem::path& h5_path) const;
+  // Checkpoints (flow/checkpoint.cpp): the state the next step reads, by global index. Solvers
+  // with state of their own (ibm/) add it. Both collective; read_state throws when the file's
+  // grid is not this one.
+  virtual void write_state(Hdf5Writer& h5) const;
+  virtual void read_state(const std::filesystem::path& file);
   // The largest |u_c - exact_c| over the unknowns of all components (for tests).
   double largest_error(const std::function<Vec3(const Vec3&)>& exact) const;
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/io/hdf5_file.hpp"
 #include "flow/field_access.hpp"
 
 namespace shapeflow::ibm {
@@ -141,6 +142,24 @@ double DirectForcing::slip() const {
       largest = std::max(largest, std::abs(body_.marker_velocity(l)(c) - u[l]));
   }
   return largest;
+}
+
+void DirectForcing::write_state(Hdf5Writer& h5) const {
+  NavierStokes::write_state(h5);
+  h5.attribute("ibm_have_inside", have_inside_ ? 1.0 : 0.0);
+  for (int k = 0; k < 3; ++k) {
+    h5.attribute("ibm_inside_momentum_" + std::to_string(k), inside_momentum_(k));
+    h5.attribute("ibm_inside_angular_" + std::to_string(k), inside_angular_(k));
+  }
+}
+
+void DirectForcing::read_state(const std::filesystem::path& file) {
+  NavierStokes::read_state(file);
+  have_inside_ = read_hdf5_attribute(file, "ibm_have_inside") != 0;
+  for (int k = 0; k < 3; ++k) {
+    inside_momentum_(k) = read_hdf5_attribute(file, "ibm_inside_momentum_" + std::to_string(k));
+    inside_angular_(k) = read_hdf5_attribute(file, "ibm_inside_angular_" + std::to_string(k));
+  }
 }
 
 }  // namespace shapeflow::ibm

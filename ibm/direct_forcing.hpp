@@ -61,6 +61,10 @@ class DirectForcing : public flow::NavierStokes {
   // Markers moved (a moving body): relocate their stencils and weights at the next step.
   void markers_moved() { located_ = false; }
 
+  // The flow's state and the momentum inside the body (whose change enters the loads).
+  void write_state(Hdf5Writer& h5) const override;
+  void read_state(const std::filesystem::path& file) override;
+
  private:
   void locate();
   void add_body_forcing() override;

@@ -91,6 +91,11 @@ void declare_ibm_keys(Schema& s, const CaseFile& file) {
       .at_least(1)
       .by_default(std::int64_t{1})
       .describe("steps between lines of forces.csv");
+  s.real("output.checkpoint_every")
+      .at_least(0)
+      .with_unit("d_eq/U")
+      .by_default(0.0)
+      .describe("time between checkpoints (checkpoint.h5, for --restart); 0: only at the end");
   s.real("output.fields_every")
       .at_least(0)
       .with_unit("d_eq/U")
@@ -172,6 +177,7 @@ SingleParticle build_single_particle(const Case& c, MPI_Comm comm) {
   p.steady_tolerance = c.real("run.steady_tolerance");
   p.output_every = long(c.integer("output.forces_every"));
   p.fields_every = c.real("output.fields_every") * (p.rotation ? 1.0 : d);
+  p.checkpoint_every = c.real("output.checkpoint_every") * (p.rotation ? 1.0 : d);
   return p;
 }
 

@@ -176,4 +176,20 @@ std::string read_hdf5_string_attribute(const std::filesystem::path& file, const 
   return value;
 }
 
+double read_hdf5_attribute(const std::filesystem::path& file, const std::string& name) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw Error("could not open " + file.string());
+  const hid_t a = H5Aopen(f, name.c_str(), H5P_DEFAULT);
+  if (a < 0) {
+    H5Fclose(f);
+    throw Error(file.string() + " has no attribute " + name);
+  }
+  double value = 0;
+  const herr_t status = H5Aread(a, H5T_NATIVE_DOUBLE, &value);
+  H5Aclose(a);
+  H5Fclose(f);
+  check(status, "reading attribute " + name + " from " + file.string());
+  return value;
+}
+
 }  // namespace shapeflow

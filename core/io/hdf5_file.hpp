@@ -55,5 +55,6 @@ struct Hdf5Dataset {
 };
 Hdf5Dataset read_hdf5_dataset(const std::filesystem::path& file, const std::string& name);
 std::string read_hdf5_string_attribute(const std::filesystem::path& file, const std::string& name);
+double read_hdf5_attribute(const std::filesystem::path& file, const std::string& name);
 
 }  // namespace shapeflow

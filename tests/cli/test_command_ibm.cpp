@@ -4,9 +4,11 @@
 // and bad input is refused before any output.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/io/hdf5_file.hpp"
 #include "tests/cli/run_command.hpp"
 #include "tests/core/shapes/mesh_fixtures.hpp"
 
@@ -79,6 +81,39 @@ TEST_F(IbmCommand, ProlateSpheroidIsTurnedBroadside) {
               s["CD"].get<double>(), s["CL"].get<double>(), s["CT"].get<double>());
   EXPECT_GT(s["CT"].get<double>(), 0);
   EXPECT_GT(s["CL"].get<double>(), 0);
+}
+
+// Half a run, then a restart from its checkpoint to the end: the same state as the whole run,
+// bit for bit on the same rank; on 2 ranks the same to the Poisson solver's tolerance (another
+// decomposition changes the preconditioner; rtol 1e-8).
+TEST_F(IbmCommand, RestartContinuesBitForBit) {
+  const std::string c = write_case(sphere);
+  const auto whole = dir / "whole", first = dir / "first", second = dir / "second",
+             second_mpi = dir / "second-mpi";
+  ASSERT_EQ(test::run("ibm " + c + " -o " + whole.string()).exit_code, 0);
+  ASSERT_EQ(test::run("ibm " + c + " --set run.end_time=0.5 -o " + first.string()).exit_code, 0);
+  const std::string restart = " --restart " + (first / "checkpoint.h5").string();
+  auto r = test::run("ibm " + c + restart + " -o " + second.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = test::run_on(2, "ibm " + c + restart + " -o " + second_mpi.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"/velocity_0", "/velocity_1", "/velocity_2", "/pressure"}) {
+    const auto a = read_hdf5_dataset(whole / "checkpoint.h5", name);
+    const auto b = read_hdf5_dataset(second / "checkpoint.h5", name);
+    const auto m = read_hdf5_dataset(second_mpi / "checkpoint.h5", name);
+    ASSERT_EQ(a.values.size(), b.values.size()) << name;
+    ASSERT_EQ(a.values.size(), m.values.size()) << name;
+    double largest = 0, scale = 0;
+    for (std::size_t i = 0; i < a.values.size(); ++i) {
+      ASSERT_EQ(a.values[i], b.values[i]) << name << " [" << i << "]";  // exactly equal
+      largest = std::max(largest, std::abs(a.values[i] - m.values[i]));
+      scale = std::max(scale, std::abs(a.values[i]));
+    }
+    EXPECT_LT(largest, 1e-6 * scale) << name << " on 2 ranks";
+  }
+  EXPECT_EQ(summary(whole)["CD"].get<double>(), summary(second)["CD"].get<double>());
+  EXPECT_NEAR(summary(whole)["CD"].get<double>(), summary(second_mpi)["CD"].get<double>(),
+              1e-7 * summary(whole)["CD"].get<double>());
 }
 
 TEST_F(IbmCommand, BadInputIsRefusedBeforeAnyOutput) {
