@@ -20,6 +20,7 @@
 #include "core/runtime/progress.hpp"
 #include "core/runtime/runtime.hpp"
 #include "ibm/coefficients.hpp"
+#include "ibm/shedding.hpp"
 #include "ibm/single_particle.hpp"
 
 namespace shapeflow::cli {
@@ -78,6 +79,20 @@ bool steady(const WindowStats& previous, const WindowStats& last, double toleran
                                   std::abs(last.mean.pitching - previous.mean.pitching),
                                   std::abs(last.mean.rotational - previous.mean.rotational)});
   return change < tolerance * scale;
+}
+
+// Shedding in the drag or the lift, whichever oscillates more.
+ibm::Periodicity shedding_in(const std::deque<Sample>& samples, int periods, double tolerance) {
+  std::vector<double> t, drag, lift;
+  for (const auto& s : samples) {
+    t.push_back(s.time);
+    drag.push_back(s.c.drag);
+    lift.push_back(s.c.lift);
+  }
+  const ibm::Periodicity a = ibm::find_periodicity(t, drag, periods, tolerance, 1e-3);
+  const ibm::Periodicity b = ibm::find_periodicity(t, lift, periods, tolerance, 1e-3);
+  if (a.periodic && (!b.periodic || a.amplitude >= b.amplitude)) return a;
+  return b;
 }
 
 struct IbmOptions {
@@ -167,6 +182,7 @@ int run_ibm(const IbmOptions& ibm_options) {
   const long first_step = solver.step_count();
   Progress progress("ibm", total - first_step);
   bool converged = false;
+  ibm::Periodicity shedding;
   WindowStats previous, last;
   while (solver.step_count() < total) {
     solver.step();
@@ -180,8 +196,6 @@ int run_ibm(const IbmOptions& ibm_options) {
       coefficients =
           ibm::translation_coefficients(loads.force, loads.torque, p.stream, p.axis, p.d_eq);
     samples.push_back({t, coefficients});
-    while (!samples.empty() && samples.front().time < t - 2 * p.steady_window - dt)
-      samples.pop_front();
     if (csv.is_open() && solver.step_count() % p.output_every == 0)
       csv << fmt::format(
           "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},"
@@ -195,6 +209,14 @@ int run_ibm(const IbmOptions& ibm_options) {
       if (steady(previous, last, p.steady_tolerance)) {
         converged = true;
         break;
+      }
+      if (solver.step_count() % 10 == 0) {
+        shedding = shedding_in(samples, p.shedding_periods, p.shedding_tolerance);
+        if (shedding.periodic) {  // averaged over the whole periods found
+          last = window(samples, shedding.start, shedding.end);
+          converged = true;
+          break;
+        }
       }
     }
     if (fields_every && solver.step_count() % fields_every == 0) write_fields();
@@ -232,6 +254,11 @@ int run_ibm(const IbmOptions& ibm_options) {
   summary["CT_std"] = last.spread.pitching;
   summary["CR_std"] = last.spread.rotational;
   summary["converged"] = converged;
+  summary["unsteady"] = shedding.periodic;
+  if (shedding.periodic) {
+    summary["strouhal"] = p.d_eq / shedding.period;  // f d / U with U = 1
+    summary["shedding_periods_averaged"] = p.shedding_periods;
+  }
   summary["time"] = solver.time();
   summary["steps"] = solver.step_count();
   summary["time_step"] = dt;
@@ -256,9 +283,12 @@ int run_ibm(const IbmOptions& ibm_options) {
   spdlog::info(
       "{}: C_D = {:.4f}, C_L = {:.4f}, C_T = {:.4f}, C_R = {:.4f} after t = {:.3g} ({} "
       "steps, {:.1f} s); wrote {}",
-      converged ? "converged" : "not converged (end time reached)", last.mean.drag, last.mean.lift,
-      last.mean.pitching, last.mean.rotational, solver.time(), solver.step_count(), wall,
-      (dir / "summary.json").string());
+      !converged          ? "not converged (end time reached)"
+      : shedding.periodic ? fmt::format("periodic shedding, St = {:.4f}, averaged over {} periods",
+                                        p.d_eq / shedding.period, p.shedding_periods)
+                          : "converged",
+      last.mean.drag, last.mean.lift, last.mean.pitching, last.mean.rotational, solver.time(),
+      solver.step_count(), wall, (dir / "summary.json").string());
   return 0;
 }
 

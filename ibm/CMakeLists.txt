@@ -9,5 +9,6 @@ add_library(shapeflow_ibm
   direct_forcing.cpp
   coefficients.cpp
   single_particle.cpp
+  shedding.cpp
 )
 target_link_libraries(shapeflow_ibm PUBLIC shapeflow_flow)

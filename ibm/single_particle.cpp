@@ -87,6 +87,14 @@ void declare_ibm_keys(Schema& s, const CaseFile& file) {
       .positive()
       .by_default(5.0)
       .describe("the averaging window");
+  s.integer("run.shedding_periods")
+      .at_least(2)
+      .by_default(std::int64_t{5})
+      .describe("an unsteady wake is averaged over this many whole shedding periods");
+  s.real("run.shedding_tolerance")
+      .positive()
+      .by_default(0.02)
+      .describe("the shedding periods must agree within this fraction");
   s.integer("output.forces_every")
       .at_least(1)
       .by_default(std::int64_t{1})
@@ -176,6 +184,8 @@ SingleParticle build_single_particle(const Case& c, MPI_Comm comm) {
   p.steady_window = c.real("run.steady_window") * (p.rotation ? 1.0 : d);
   p.steady_tolerance = c.real("run.steady_tolerance");
   p.output_every = long(c.integer("output.forces_every"));
+  p.shedding_periods = int(c.integer("run.shedding_periods"));
+  p.shedding_tolerance = c.real("run.shedding_tolerance");
   p.fields_every = c.real("output.fields_every") * (p.rotation ? 1.0 : d);
   p.checkpoint_every = c.real("output.checkpoint_every") * (p.rotation ? 1.0 : d);
   return p;

@@ -1,6 +1,7 @@
 shapeflow_test(test_ibm_unit LABELS unit LIBRARIES shapeflow_ibm SOURCES
   kernels/test_delta_kernels.cpp
-  test_coefficients.cpp)
+  test_coefficients.cpp
+  test_shedding.cpp)
 
 shapeflow_test(test_ibm_coupling LABELS unit RANKS 1 LIBRARIES shapeflow_ibm SOURCES
   test_marker_coupling.cpp)
