@@ -55,6 +55,10 @@ demo: build
 	$(BUILD)/bin/shapeflow dem studies/dem/bed_spheres.toml -o $(BUILD)/studies/dem/bed
 	$(PYTHON) studies/dem/plot_energies.py $(BUILD)/studies/dem/bed
 	bash studies/dem/run_hopper.sh $(BUILD) $(PYTHON) short
+	OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 $(BUILD)/bin/shapeflow ibm \
+	  studies/ibm/spheroid_re50.toml -o $(BUILD)/studies/ibm/spheroid_re50
+	$(PYTHON) studies/ibm/plot_wake.py $(BUILD)/studies/ibm/spheroid_re50 \
+	  $(BUILD)/studies/ibm/spheroid_re50/wake.png
 
 format: deps
 	clang-format -i $(SOURCES)

@@ -173,7 +173,7 @@ int run_ibm(const IbmOptions& ibm_options) {
   std::vector<std::string> field_files;
   auto write_fields = [&] {
     const std::string name = fmt::format("fields_{:06d}.h5", solver.step_count());
-    solver.write_fields(dir / name);
+    solver.write_fields(dir / name, case_text);
     field_files.push_back(name);
     field_files.push_back(fmt::format("fields_{:06d}.xmf", solver.step_count()));
   };

@@ -16,7 +16,8 @@
 
 namespace shapeflow::flow {
 
-void NavierStokes::write_fields(const std::filesystem::path& h5_path) const {
+void NavierStokes::write_fields(const std::filesystem::path& h5_path,
+                                const std::string& case_text) const {
   LocalField u0(grid_.dm(), velocity_[0]), u1(grid_.dm(), velocity_[1]),
       u2(grid_.dm(), velocity_[2]);
   LocalField* u[3] = {&u0, &u1, &u2};
@@ -63,6 +64,7 @@ void NavierStokes::write_fields(const std::filesystem::path& h5_path) const {
   Hdf5Writer h5(h5_path, grid_.comm());
   h5.attribute("time", time_);
   h5.attribute("step", double(steps_));
+  if (!case_text.empty()) h5.attribute("case", case_text);
   const std::array<hsize_t, 3> global{hsize_t(grid_.cells(2)), hsize_t(grid_.cells(1)),
                                       hsize_t(grid_.cells(0))};
   const std::array<hsize_t, 3> start{hsize_t(zs), hsize_t(ys), hsize_t(xs)};

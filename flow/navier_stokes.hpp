@@ -12,6 +12,7 @@
 #include <array>
 #include <filesystem>
 #include <functional>
+#include <string>
 
 #include "core/math.hpp"
 #include "core/runtime/petsc_handles.hpp"
@@ -79,8 +80,9 @@ class NavierStokes {
   // The volume average of each component over the domain (a bulk or superficial velocity).
   Vec3 mean_velocity() const;
   // A snapshot for ParaView: velocity (at the cell centres), pressure and vorticity in an HDF5
-  // file, and an XDMF file of the same name beside it. Collective (flow/field_output.cpp).
-  void write_fields(const std::filesystem::path& h5_path) const;
+  // file, and an XDMF file of the same name beside it, with the case text as an attribute (for
+  // plots). Collective (flow/field_output.cpp).
+  void write_fields(const std::filesystem::path& h5_path, const std::string& case_text = "") const;
   // Checkpoints (flow/checkpoint.cpp): the state the next step reads, by global index. Solvers
   // with state of their own (ibm/) add it. Both collective; read_state throws when the file's
   // grid is not this one.
