@@ -25,6 +25,7 @@ class Progress {
   double interval_;
   std::FILE* stream_;
   bool terminal_;
+  bool silent_;  // on every rank but the first
   Clock::time_point start_;
   Clock::time_point last_print_;
   long last_step_ = 0;
