@@ -28,9 +28,17 @@ StaggeredGrid::StaggeredGrid(MPI_Comm comm, std::array<Axis, 3> axes, Boundaries
     ghosted_.begin[d] = int(gb[d]);
     ghosted_.end[d] = int(gb[d] + gn[d]);
   }
+  for (int d = 0; d < 3; ++d)
+    for (int same = 0; same < 2; ++same) {
+      const int c = same ? d : (d + 1) % 3;
+      for (int i = -table_ghosts; i <= cells(d) + table_ghosts; ++i) {
+        nodes_[same][d].push_back(compute_node(c, d, i));
+        widths_[same][d].push_back(compute_control_width(c, d, i));
+      }
+    }
 }
 
-double StaggeredGrid::node(int c, int d, int index) const {
+double StaggeredGrid::compute_node(int c, int d, int index) const {
   const Axis& a = axes_[d];
   const int n = a.cells();
   if (c == d) {
@@ -44,7 +52,7 @@ double StaggeredGrid::node(int c, int d, int index) const {
   return a.centre_wrapped(index);
 }
 
-double StaggeredGrid::control_width(int c, int d, int index) const {
+double StaggeredGrid::compute_control_width(int c, int d, int index) const {
   const Axis& a = axes_[d];
   if (c == d) return a.centre_wrapped(index) - a.centre_wrapped(index - 1);
   return a.width_wrapped(index);

@@ -8,6 +8,7 @@
 #include <petscdmda.h>
 
 #include <array>
+#include <vector>
 
 #include "core/math.hpp"
 #include "core/runtime/petsc_handles.hpp"
@@ -41,19 +42,33 @@ class StaggeredGrid {
   // Coordinate along d of the unknown of component c at index `index` along d: a face if d == c,
   // a cell centre otherwise; periodic ghosts are shifted by the period, and the ghosts beyond a
   // non-periodic side (for c != d) sit on the side itself.
-  double node(int c, int d, int index) const;
+  // Tabulated over the ghosted range (the convective and viscous terms ask for them at every
+  // point), computed beyond it.
+  double node(int c, int d, int index) const {
+    const std::vector<double>& table = nodes_[c == d][d];
+    const int k = index + table_ghosts;
+    return k >= 0 && k < int(table.size()) ? table[k] : compute_node(c, d, index);
+  }
   Vec3 position(int c, int i, int j, int k) const {
     return {node(c, 0, i), node(c, 1, j), node(c, 2, k)};
   }
   // Extent along d of the control volume of component c's unknown at `index`: between the
   // neighbouring centres if d == c, the cell itself otherwise.
-  double control_width(int c, int d, int index) const;
+  double control_width(int c, int d, int index) const {
+    const std::vector<double>& table = widths_[c == d][d];
+    const int k = index + table_ghosts;
+    return k >= 0 && k < int(table.size()) ? table[k] : compute_control_width(c, d, index);
+  }
   // Whether component c's unknown at index i along c is a boundary face (its value prescribed).
   bool boundary_face(int c, int i) const {
     return c < 3 && !periodic(c) && (i == 0 || i == cells(c));
   }
 
  private:
+  double compute_node(int c, int d, int index) const;
+  double compute_control_width(int c, int d, int index) const;
+  static constexpr int table_ghosts = 4;  // indices -4 .. n + 4 along each direction
+  std::array<std::array<std::vector<double>, 3>, 2> nodes_, widths_;  // [c == d][d][index + 4]
   MPI_Comm comm_;
   std::array<Axis, 3> axes_;
   Boundaries boundaries_;
