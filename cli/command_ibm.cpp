@@ -164,7 +164,8 @@ int run_ibm(const IbmOptions& ibm_options) {
   std::ofstream csv;
   if (Runtime::rank() == 0) {
     csv.open(partial_path(dir / "forces.csv"));
-    csv << "time,Fx,Fy,Fz,Tx,Ty,Tz,CD,CL,CT,CR,slip,poisson_iterations\n";
+    csv << "time,Fx,Fy,Fz,Tx,Ty,Tz,CD,CL,CT,CR,slip,poisson_iterations,poisson_residual,"
+           "velocity_iterations\n";
   }
   const double dt = solver.settings().time_step;
   const std::string case_text = c.resolved_toml();
@@ -199,10 +200,13 @@ int run_ibm(const IbmOptions& ibm_options) {
     if (csv.is_open() && solver.step_count() % p.output_every == 0)
       csv << fmt::format(
           "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},"
-          "{:.8g},{:.4g},{}\n",
+          "{:.8g},{:.4g},{},{:.3g},{}\n",
           t, loads.force.x(), loads.force.y(), loads.force.z(), loads.torque.x(), loads.torque.y(),
           loads.torque.z(), coefficients.drag, coefficients.lift, coefficients.pitching,
-          coefficients.rotational, solver.slip_after_forcing(), solver.poisson_report().iterations);
+          coefficients.rotational, solver.slip_after_forcing(), solver.poisson_report().iterations,
+          solver.poisson_report().residual,
+          solver.velocity_reports()[0].iterations + solver.velocity_reports()[1].iterations +
+              solver.velocity_reports()[2].iterations);
     if (t >= 2 * p.steady_window) {
       previous = window(samples, t - 2 * p.steady_window, t - p.steady_window);
       last = window(samples, t - p.steady_window, t);
