@@ -158,7 +158,10 @@ Hdf5Dataset read_hdf5_dataset(const std::filesystem::path& file, const std::stri
   return out;
 }
 
-std::string read_hdf5_string_attribute(const std::filesystem::path& file, const std::string& name) {
+namespace {
+// Opens a root attribute of a file, hands it to `read` and closes both, also when `read` throws.
+template <class Read>
+auto with_root_attribute(const std::filesystem::path& file, const std::string& name, Read read) {
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) throw Error("could not open " + file.string());
   const hid_t a = H5Aopen(f, name.c_str(), H5P_DEFAULT);
@@ -166,30 +169,35 @@ std::string read_hdf5_string_attribute(const std::filesystem::path& file, const 
     H5Fclose(f);
     throw Error(file.string() + " has no attribute " + name);
   }
-  const hid_t type = H5Aget_type(a);
-  std::string value(H5Tget_size(type), '\0');
-  H5Aread(a, type, value.data());
-  H5Tclose(type);
-  H5Aclose(a);
-  H5Fclose(f);
-  value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
-  return value;
+  struct Close {
+    hid_t f, a;
+    ~Close() {
+      H5Aclose(a);
+      H5Fclose(f);
+    }
+  } close{f, a};
+  return read(a);
+}
+}  // namespace
+
+std::string read_hdf5_string_attribute(const std::filesystem::path& file, const std::string& name) {
+  return with_root_attribute(file, name, [](hid_t a) {
+    const hid_t type = H5Aget_type(a);
+    std::string value(H5Tget_size(type), '\0');
+    H5Aread(a, type, value.data());
+    H5Tclose(type);
+    value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
+    return value;
+  });
 }
 
 double read_hdf5_attribute(const std::filesystem::path& file, const std::string& name) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw Error("could not open " + file.string());
-  const hid_t a = H5Aopen(f, name.c_str(), H5P_DEFAULT);
-  if (a < 0) {
-    H5Fclose(f);
-    throw Error(file.string() + " has no attribute " + name);
-  }
-  double value = 0;
-  const herr_t status = H5Aread(a, H5T_NATIVE_DOUBLE, &value);
-  H5Aclose(a);
-  H5Fclose(f);
-  check(status, "reading attribute " + name + " from " + file.string());
-  return value;
+  return with_root_attribute(file, name, [&](hid_t a) {
+    double value = 0;
+    check(H5Aread(a, H5T_NATIVE_DOUBLE, &value),
+          "reading attribute " + name + " from " + file.string());
+    return value;
+  });
 }
 
 }  // namespace shapeflow
