@@ -5,7 +5,8 @@
 //   sphere   a sphere of d = 1 at Re = 100 in [-1, 5] x [-1, 1]^2 at h = 0.08, stretched to
 //            [-10, 10]^3 (ratios 1.04 in x, 1.3 in y and z), inflow, convective outflow, slip
 //            sides: the PetIBM anchor (150 x 53 x 53 = 421,350 cells there), dt = 0.02.
-// Usage: bench_flow [channel|sphere] [STEPS] [-- PETSc options]; run under mpirun -n 2 too.
+// Usage: bench_flow [channel|channel-cn|sphere] [STEPS] [-- PETSc options]; run under
+// mpirun -n 2 too.
 #include <mpi.h>
 
 #include <cstdio>
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
     for (++k; k < argc; ++k) petsc.push_back(argv[k]);
   Runtime runtime(petsc);
   try {
-    if (which == "channel") {
+    if (which == "channel" || which == "channel-cn") {
       flow::Boundaries b = flow::Boundaries::all_periodic();
       b.side[1][0] = flow::BoundaryCondition::wall();
       b.side[1][1] = flow::BoundaryCondition::wall();
@@ -53,8 +54,14 @@ int main(int argc, char** argv) {
           {flow::Axis::uniform(0, 4 * pi, 128, true), flow::Axis::uniform(0, 2, 64),
            flow::Axis::uniform(0, 2 * pi, 64, true)},
           b);
-      flow::NavierStokes solver(
-          grid, {.viscosity = 1.0 / 180, .time_step = 0.01, .body_force = Vec3(1, 0, 0)});
+      // The viscous term explicit, as CaNS's default (viscous number 0.069 here); "channel-cn"
+      // takes Crank-Nicolson.
+      const auto viscous = which == "channel-cn" ? flow::FlowSettings::Viscous::crank_nicolson
+                                                 : flow::FlowSettings::Viscous::explicit_ab2;
+      flow::NavierStokes solver(grid, {.viscosity = 1.0 / 180,
+                                       .time_step = 0.01,
+                                       .body_force = Vec3(1, 0, 0),
+                                       .viscous = viscous});
       solver.set_velocity([](const Vec3& x) {
         return Vec3(1.5 * x.y() * (2 - x.y()) + 0.1 * std::sin(x.z()), 0.05 * std::sin(x.x()), 0);
       });

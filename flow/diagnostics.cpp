@@ -62,6 +62,12 @@ void NavierStokes::check_stability() const {
   throw Error(text);
 }
 
+double NavierStokes::viscous_number() const {
+  double sum = 0;
+  for (int d = 0; d < 3; ++d) sum += 1 / std::pow(grid_.axis(d).smallest_width(), 2);
+  return settings_.time_step * settings_.viscosity * sum;
+}
+
 double NavierStokes::largest_divergence() const {
   LocalField u0(grid_.dm(), velocity_[0]), u1(grid_.dm(), velocity_[1]),
       u2(grid_.dm(), velocity_[2]);

@@ -1,5 +1,7 @@
 #include "flow/navier_stokes.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -105,6 +107,12 @@ NavierStokes::NavierStokes(const StaggeredGrid& grid, const FlowSettings& settin
   }
   set_velocity([](const Vec3&) { return Vec3::Zero(); });
   assemble_poisson_matrix();
+  if (settings_.viscous == FlowSettings::Viscous::explicit_ab2 && viscous_number() > 0.25)
+    throw Error(fmt::format(
+        "the time step {:.4g} is above the explicit viscous term's stability limit: its viscous "
+        "number dt nu sum 1/h^2 is {:.3g}, AB2 allows 0.25; use a time step of at most {:.4g} or "
+        "the Crank-Nicolson viscous term",
+        settings_.time_step, viscous_number(), settings_.time_step * 0.25 / viscous_number()));
 }
 
 void NavierStokes::fill_boundary_ghosts(int c, LocalField& field) const {
@@ -300,6 +308,7 @@ void NavierStokes::predict() {
   for (int c = 0; c < 3; ++c) fill_boundary_ghosts(c, *u[c]);
   const VelocityView view{&u0, &u1, &u2};
   LocalField p(grid_.dm(), pressure_);
+  const bool explicit_viscous = settings_.viscous == FlowSettings::Viscous::explicit_ab2;
   for (int c = 0; c < 3; ++c) {
     PETSC_CHECK(MatMult(momentum_[c], velocity_[c], work_));
     OwnedField rhs(grid_.dm(), rhs_[c]), mu(grid_.dm(), work_), known(grid_.dm(), known_[c]),
@@ -313,12 +322,25 @@ void NavierStokes::predict() {
         tilde(n[0], n[1], n[2]) = un;
         return;
       }
+      const double grad_p = (p.at(n) - p.at(shifted(n, c, -1))) / grid_.control_width(c, c, n[c]);
+      const double source = -V * grad_p + V * settings_.body_force(c);
+      if (explicit_viscous) {
+        // V/dt (u* - u^n) = -(3/2 E^n - 1/2 E^(n-1)) + sources, E = N - nu (L u^n + b), with
+        // nu (L u^n + b) = 2 (V/dt u^n - M u^n) + nu b from the assembled M = V/dt - nu/2 L.
+        const double E = convection_at(grid_, c, n, view) -
+                         (2 * (V / dt * un - mu(n[0], n[1], n[2])) + known(n[0], n[1], n[2]));
+        const double previous = steps_ == 0 ? E : old(n[0], n[1], n[2]);
+        old(n[0], n[1], n[2]) = E;
+        const double r = V / dt * un - (1.5 * E - 0.5 * previous) + source;
+        rhs(n[0], n[1], n[2]) = r;
+        tilde(n[0], n[1], n[2]) = dt / V * r;
+        return;
+      }
       const double N = convection_at(grid_, c, n, view);
       const double previous = steps_ == 0 ? N : old(n[0], n[1], n[2]);
       old(n[0], n[1], n[2]) = N;
-      const double grad_p = (p.at(n) - p.at(shifted(n, c, -1))) / grid_.control_width(c, c, n[c]);
       const double r = 2 * V / dt * un - mu(n[0], n[1], n[2]) + known(n[0], n[1], n[2]) -
-                       (1.5 * N - 0.5 * previous) - V * grad_p + V * settings_.body_force(c);
+                       (1.5 * N - 0.5 * previous) + source;
       rhs(n[0], n[1], n[2]) = r;
       // The explicit predictor u~ = u^n + dt/V (the whole right-hand side with the viscous term
       // at u^n) = u^n + dt/V (rhs - M u^n), for forcing that must see this step's tendency.
@@ -329,8 +351,15 @@ void NavierStokes::predict() {
   add_body_forcing();
   const double forcing_ended = MPI_Wtime();
   timings_.forcing += forcing_ended - forcing_started;
-  for (int c = 0; c < 3; ++c)
+  for (int c = 0; c < 3; ++c) {
+    if (explicit_viscous) {  // u* = dt/V rhs: no solve
+      PETSC_CHECK(VecPointwiseDivide(velocity_[c], rhs_[c], volume_[c]));
+      PETSC_CHECK(VecScale(velocity_[c], dt));
+      velocity_reports_[c] = SolveReport{};
+      continue;
+    }
     velocity_reports_[c] = solve(momentum_solver_[c], rhs_[c], velocity_[c], "velocity", steps_);
+  }
   timings_.momentum += MPI_Wtime() - started - (forcing_ended - forcing_started);
 }
 

@@ -31,6 +31,10 @@ struct FlowSettings {
   // Beyond this Courant number (|u| dt / h) after a step the run stops as unstable: AB2 with
   // central differences is stable to about 0.5; a flow that exceeds 2 is blowing up.
   double courant_limit = 2.0;
+  // The viscous term: Crank-Nicolson (three Krylov solves a step, no viscous limit), or explicit
+  // by AB2 with the convective term (no solves; the construction refuses a time step whose
+  // viscous number dt nu sum_d 1/h_d^2 exceeds AB2's 1/4, as CaNS does by default).
+  enum class Viscous { crank_nicolson, explicit_ab2 } viscous = Viscous::crank_nicolson;
 };
 
 struct SolveReport {
@@ -74,6 +78,8 @@ class NavierStokes {
 
   // The largest |div u| over the cells, and the kinetic energy 1/2 sum u^2 V (per unit density).
   double largest_divergence() const;
+  // dt nu sum_d 1/h_d^2 at the smallest cells: at most 1/4 for the explicit viscous term.
+  double viscous_number() const;
   // The largest |u_c| dt / h_c over the unknowns, and where it is.
   double courant_number(Vec3* where = nullptr) const;
   double kinetic_energy() const;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/error.hpp"
 #include "flow/field_access.hpp"
 #include "flow_fixtures.hpp"
 
@@ -56,23 +57,70 @@ TEST_F(FlowTest, TaylorGreenConvergesAtSecondOrderInSpace) {
 // Time: on one grid, the kinetic energy at t = 1 for dt = 1/10, 1/20, 1/40, 1/80; the differences
 // of successive runs fall by 2^p for a scheme of order p (Richardson), whatever the spatial
 // error, which is the same in every run.
-TEST_F(FlowTest, TaylorGreenConvergesAtSecondOrderInTime) {
+// Both viscous schemes: Crank-Nicolson from dt = 1/10, and the explicit AB2 term from dt = 1/40
+// (viscous number 0.19 there, below AB2's 1/4).
+class TaylorGreenInTime : public FlowTest,
+                          public ::testing::WithParamInterface<FlowSettings::Viscous> {};
+
+TEST_P(TaylorGreenInTime, ConvergesAtSecondOrderInTime) {
   const int n = 32;
   const test::TaylorGreen tg{0.1};
   auto run = [&](double dt) {
     const StaggeredGrid grid = test::periodic_box(PETSC_COMM_SELF, n);
-    NavierStokes flow(grid, {.viscosity = tg.nu, .time_step = dt});
+    NavierStokes flow(grid, {.viscosity = tg.nu, .time_step = dt, .viscous = GetParam()});
     flow.set_velocity([&](const Vec3& x) { return tg.velocity(x, 0); });
     flow.set_pressure([&](const Vec3& x) { return tg.pressure(x, 0); });
     for (long s = 0; s < std::lround(1.0 / dt); ++s) flow.step();
     return flow.kinetic_energy();
   };
-  const double k1 = run(1.0 / 10), k2 = run(1.0 / 20), k3 = run(1.0 / 40), k4 = run(1.0 / 80);
+  const double first = GetParam() == FlowSettings::Viscous::crank_nicolson ? 10 : 40;
+  const double k1 = run(1 / first), k2 = run(1 / (2 * first)), k3 = run(1 / (4 * first)),
+               k4 = run(1 / (8 * first));
   const double o1 = std::log2(std::abs(k1 - k2) / std::abs(k2 - k3));
   const double o2 = std::log2(std::abs(k2 - k3) / std::abs(k3 - k4));
-  std::printf("kinetic energy differences at dt = 1/10 to 1/80: %.3e %.3e %.3e, orders %.2f %.2f\n",
-              std::abs(k1 - k2), std::abs(k2 - k3), std::abs(k3 - k4), o1, o2);
+  std::printf(
+      "kinetic energy differences at dt = 1/%.0f to 1/%.0f: %.3e %.3e %.3e, orders %.2f %.2f\n",
+      first, 8 * first, std::abs(k1 - k2), std::abs(k2 - k3), std::abs(k3 - k4), o1, o2);
   EXPECT_NEAR(o2, 2.0, 0.2);
+}
+
+INSTANTIATE_TEST_SUITE_P(FlowTest, TaylorGreenInTime,
+                         ::testing::Values(FlowSettings::Viscous::crank_nicolson,
+                                           FlowSettings::Viscous::explicit_ab2),
+                         [](const auto& info) {
+                           return info.param == FlowSettings::Viscous::crank_nicolson
+                                      ? "CrankNicolson"
+                                      : "ExplicitAB2";
+                         });
+
+// The explicit viscous term reaches the same exact Poiseuille profile (its steady state solves
+// the same discrete equations), and a step above its stability limit is refused with the limit.
+TEST_F(FlowTest, ExplicitViscousPoiseuilleIsExactAndItsLimitIsEnforced) {
+  const double nu = 0.01, G = 1e-3, H = 1.0;
+  auto exact = [&](const Vec3& x) { return Vec3(G / (2 * nu) * x.y() * (H - x.y()), 0, 0); };
+  const StaggeredGrid grid = test::channel(PETSC_COMM_SELF, 8, H);
+  const double h = H / 8;  // the periodic directions have 4 cells of 1/4
+  const double limit = 0.25 / (nu * (1 / (h * h) + 2 / (0.25 * 0.25)));
+  NavierStokes flow(grid, {.viscosity = nu,
+                           .time_step = 0.9 * limit,
+                           .body_force = Vec3(G, 0, 0),
+                           .viscous = FlowSettings::Viscous::explicit_ab2});
+  EXPECT_NEAR(flow.viscous_number(), 0.9 * 0.25, 1e-12);
+  // From rest the slowest mode decays as exp(-nu pi^2 t / H^2): 2e-11 of it is left at t = 250.
+  const long steps = std::lround(250 / (0.9 * limit));
+  for (long s = 0; s < steps; ++s) flow.step();
+  const double error = flow.largest_error(exact) / (G / (8 * nu) * H * H);
+  std::printf("explicit viscous Poiseuille after %ld steps: largest error / peak %.2e\n", steps,
+              error);
+  EXPECT_LT(error, 1e-9);
+  try {
+    NavierStokes too_large(grid, {.viscosity = nu,
+                                  .time_step = 1.1 * limit,
+                                  .viscous = FlowSettings::Viscous::explicit_ab2});
+    FAIL() << "a step above the explicit viscous limit was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("stability limit"), std::string::npos) << e.what();
+  }
 }
 
 // Plane Poiseuille flow driven by a body force G: u = G / (2 nu) y (H - y). The quadratic wall
