@@ -11,5 +11,6 @@ add_library(shapeflow_flow
   diagnostics.cpp
   field_output.cpp
   checkpoint.cpp
+  poisson_fft.cpp
 )
-target_link_libraries(shapeflow_flow PUBLIC shapeflow_core)
+target_link_libraries(shapeflow_flow PUBLIC shapeflow_core PRIVATE PkgConfig::FFTW3)

@@ -13,6 +13,7 @@
 #include "flow/field_access.hpp"
 #include "flow/grid_loops.hpp"
 #include "flow/laplacian.hpp"
+#include "flow/poisson_fft.hpp"
 
 namespace shapeflow::flow {
 
@@ -280,7 +281,22 @@ void NavierStokes::assemble_poisson_matrix() {
   }
   create_solver(grid_.comm(), poisson_matrix_, "poisson_", KSPCG, structured ? PCPFMG : PCHYPRE,
                 poisson_solver_);
+  // Two periodic, uniform directions: the direct FFT solver (-poisson_solver krylov keeps CG).
+  char solver[32] = "auto";
+  PETSC_CHECK(
+      PetscOptionsGetString(nullptr, nullptr, "-poisson_solver", solver, sizeof solver, nullptr));
+  const std::string choice = solver;
+  if (choice != "auto" && choice != "fft" && choice != "krylov")
+    throw Error("-poisson_solver " + choice + ": expected auto, fft or krylov");
+  const bool fft_applies = FftPoisson::line_direction(grid_) >= 0;
+  if (choice == "fft" && !fft_applies)
+    throw Error(
+        "-poisson_solver fft: the grid needs two periodic, uniform directions and a "
+        "non-periodic third");
+  if (choice != "krylov" && fft_applies) fft_poisson_ = std::make_unique<FftPoisson>(grid_);
 }
+
+NavierStokes::~NavierStokes() = default;
 
 void NavierStokes::step() {
   const double start = MPI_Wtime();
@@ -392,7 +408,15 @@ void NavierStokes::project() {
   PETSC_CHECK(MatGetNullSpace(poisson_matrix_, &constants));
   PETSC_CHECK(MatNullSpaceRemove(constants, poisson_rhs_));
   const double poisson_started = MPI_Wtime();
-  poisson_ = solve(poisson_solver_, poisson_rhs_, phi_, "pressure", steps_);
+  if (fft_poisson_) {  // direct: the residual is reported, there are no iterations
+    fft_poisson_->solve(poisson_rhs_, phi_);
+    PETSC_CHECK(MatMult(poisson_matrix_, phi_, work_));
+    PETSC_CHECK(VecAXPY(work_, -1.0, poisson_rhs_));
+    PETSC_CHECK(VecNorm(work_, NORM_2, &poisson_.residual));
+    poisson_.iterations = 0;
+  } else {
+    poisson_ = solve(poisson_solver_, poisson_rhs_, phi_, "pressure", steps_);
+  }
   timings_.poisson += MPI_Wtime() - poisson_started;
   timings_.poisson_iterations += poisson_.iterations;
   {

@@ -12,6 +12,7 @@
 #include <array>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "core/math.hpp"
@@ -55,7 +56,7 @@ struct StepTimings {
 class NavierStokes {
  public:
   NavierStokes(const StaggeredGrid& grid, const FlowSettings& settings);
-  virtual ~NavierStokes() = default;
+  virtual ~NavierStokes();
   NavierStokes(const NavierStokes&) = delete;
   NavierStokes& operator=(const NavierStokes&) = delete;
 
@@ -132,6 +133,7 @@ class NavierStokes {
   PetscMatHandle poisson_matrix_;
   std::array<PetscKspHandle, 3> momentum_solver_;
   PetscKspHandle poisson_solver_;
+  std::unique_ptr<class FftPoisson> fft_poisson_;  // the direct solver, where it applies
   // The normal velocity on each non-periodic side, over this rank's ghosted range across the
   // side: prescribed, or evolving by the convective outflow condition.
   struct SideValues {

@@ -1,9 +1,11 @@
 shapeflow_test(test_flow_unit LABELS unit RANKS 1 LIBRARIES shapeflow_flow SOURCES
   test_navier_stokes.cpp
-  test_field_output.cpp)
+  test_field_output.cpp
+  test_poisson_fft.cpp)
 
 shapeflow_test(test_flow_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_flow SOURCES
   test_navier_stokes_mpi.cpp
-  test_field_output.cpp)
+  test_field_output.cpp
+  test_poisson_fft.cpp)
 
 shapeflow_test(test_flow_axis LABELS unit LIBRARIES shapeflow_flow SOURCES test_axis.cpp)
