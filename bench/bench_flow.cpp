@@ -9,9 +9,11 @@
 // mpirun -n 2 too.
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "core/runtime/runtime.hpp"
 #include "core/shapes/primitives.hpp"
@@ -20,6 +22,25 @@
 using namespace shapeflow;
 
 namespace {
+// STREAM's triad a = b + s c on every rank at once (arrays of 16 Mi doubles, well past the
+// caches; the best of five), summed over the ranks: the machine's memory bandwidth in bytes/s.
+double stream_triad_bandwidth() {
+  const std::size_t n = std::size_t(1) << 24;
+  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  double best = 1e300;
+  for (int repeat = 0; repeat < 5; ++repeat) {
+    MPI_Barrier(MPI_COMM_WORLD);
+    const double start = MPI_Wtime();
+    for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + 3.0 * c[i];
+    double elapsed = MPI_Wtime() - start, slowest = 0;
+    MPI_Allreduce(&elapsed, &slowest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    best = std::min(best, slowest);
+  }
+  volatile double keep = a[n / 2];  // the loop must not be optimised away
+  (void)keep;
+  return 3.0 * sizeof(double) * double(n) * Runtime::size() / best;
+}
+
 void report(const char* name, const flow::NavierStokes& solver, long cells, int steps) {
   const auto& t = solver.timings();
   double local[5] = {t.momentum, t.forcing, t.poisson, t.other, t.total()}, worst[5];
@@ -31,6 +52,24 @@ void report(const char* name, const flow::NavierStokes& solver, long cells, int 
       "%.3e, Poisson %.3e, other %.3e); Poisson %.1f iterations per step\n",
       name, cells, steps, Runtime::size(), worst[4] * per, worst[0] * per, worst[1] * per,
       worst[2] * per, worst[3] * per, double(t.poisson_iterations) / steps);
+}
+
+// The step against the memory bound: in its time STREAM's triad moves this many bytes per cell.
+// A stencil code moves some hundreds of bytes per cell-step (each of the ~20 fields read or
+// written once is 8 bytes), so a figure near that is bandwidth bound and one far above is not.
+void report_bandwidth(double seconds_per_cell_step) {
+  const double bandwidth = stream_triad_bandwidth();
+  if (Runtime::rank() != 0) return;
+  std::printf(
+      "STREAM triad in the same run: %.2f GB/s over %d ranks; the step takes the time of "
+      "moving %.0f bytes per cell at that rate\n",
+      bandwidth / 1e9, Runtime::size(), seconds_per_cell_step * bandwidth);
+}
+
+double seconds_per_cell_step(const flow::NavierStokes& solver, long cells, int steps) {
+  double local = solver.timings().total(), worst = 0;
+  MPI_Allreduce(&local, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return worst / (double(cells) * steps);
 }
 }  // namespace
 
@@ -67,6 +106,7 @@ int main(int argc, char** argv) {
       });
       for (int i = 0; i < steps; ++i) solver.step();
       report("channel", solver, grid.cell_count(), steps);
+      report_bandwidth(seconds_per_cell_step(solver, grid.cell_count(), steps));
     } else if (which == "sphere") {
       const double h = 0.08;
       flow::Boundaries b;
@@ -83,6 +123,7 @@ int main(int argc, char** argv) {
       solver.set_velocity([](const Vec3&) { return Vec3(1, 0, 0); });
       for (int i = 0; i < steps; ++i) solver.step();
       report("sphere", solver, grid.cell_count(), steps);
+      report_bandwidth(seconds_per_cell_step(solver, grid.cell_count(), steps));
       if (Runtime::rank() == 0)
         std::printf("sphere: grid %d x %d x %d, C_D after %d steps %.4f\n", grid.cells(0),
                     grid.cells(1), grid.cells(2), steps, solver.loads().force.x() / (0.5 * pi / 4));

@@ -36,6 +36,9 @@ StaggeredGrid::StaggeredGrid(MPI_Comm comm, std::array<Axis, 3> axes, Boundaries
         widths_[same][d].push_back(compute_control_width(c, d, i));
       }
     }
+  for (int d = 0; d < 3; ++d)
+    for (int i = -table_ghosts; i <= cells(d) + table_ghosts; ++i)
+      face_weights_[d].push_back(compute_face_weight(d, i));
 }
 
 double StaggeredGrid::compute_node(int c, int d, int index) const {
@@ -50,6 +53,12 @@ double StaggeredGrid::compute_node(int c, int d, int index) const {
   }
   if (!periodic(d) && (index < 0 || index >= n)) return index < 0 ? a.lower() : a.upper();
   return a.centre_wrapped(index);
+}
+
+double StaggeredGrid::compute_face_weight(int d, int index) const {
+  const int other = (d + 1) % 3;  // any component staggered across d: its nodes are the centres
+  const double a = node(other, d, index - 1), b = node(other, d, index);
+  return (node(d, d, index) - a) / (b - a);
 }
 
 double StaggeredGrid::compute_control_width(int c, int d, int index) const {

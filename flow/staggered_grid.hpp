@@ -59,6 +59,13 @@ class StaggeredGrid {
     const int k = index + table_ghosts;
     return k >= 0 && k < int(table.size()) ? table[k] : compute_control_width(c, d, index);
   }
+  // The weight of centre i (against centre i - 1) in the linear interpolation of a cell-centred
+  // quantity along d to face i of d; tabulated like the nodes.
+  double face_weight(int d, int index) const {
+    const std::vector<double>& table = face_weights_[d];
+    const int k = index + table_ghosts;
+    return k >= 0 && k < int(table.size()) ? table[k] : compute_face_weight(d, index);
+  }
   // Whether component c's unknown at index i along c is a boundary face (its value prescribed).
   bool boundary_face(int c, int i) const {
     return c < 3 && !periodic(c) && (i == 0 || i == cells(c));
@@ -67,8 +74,10 @@ class StaggeredGrid {
  private:
   double compute_node(int c, int d, int index) const;
   double compute_control_width(int c, int d, int index) const;
+  double compute_face_weight(int d, int index) const;
   static constexpr int table_ghosts = 4;  // indices -4 .. n + 4 along each direction
   std::array<std::array<std::vector<double>, 3>, 2> nodes_, widths_;  // [c == d][d][index + 4]
+  std::array<std::vector<double>, 3> face_weights_;                   // [d][index + 4]
   MPI_Comm comm_;
   std::array<Axis, 3> axes_;
   Boundaries boundaries_;
