@@ -265,14 +265,18 @@ void NavierStokes::assemble_poisson_matrix() {
   // BoomerAMG for the 7-point Laplacian of a stretched 3D grid, hypre's advice for 3D problems:
   // HMIS coarsening with extended+i interpolation truncated to 4 entries per row keeps the coarse
   // operators sparse (PETSc's defaults, Falgout coarsening and classical interpolation, make them
-  // dense). On the sphere benchmark (390k cells, 2 ranks) the solve takes 1.5e-6 s per cell-step
-  // with these, 3.0e-6 with the defaults and strength 0.5, for 8.4 and 8.9 iterations. Options
-  // given on the command line or in PETSC_OPTIONS take over.
+  // dense); aggressive coarsening on the first level and Chebyshev smoothing make each cycle
+  // cheaper than the extra iterations cost. On the sphere benchmark (390k cells, 2 ranks) the
+  // solve takes 1.19e-6 s per cell-step with these (14.7 iterations), 1.52e-6 without the last
+  // two (8.4), 3.0e-6 with PETSc's defaults and strength 0.5 (8.9). Options given on the command
+  // line or in PETSC_OPTIONS take over.
   const std::pair<const char*, const char*> amg_defaults[] = {
       {"-poisson_pc_hypre_boomeramg_coarsen_type", "HMIS"},
       {"-poisson_pc_hypre_boomeramg_interp_type", "ext+i"},
       {"-poisson_pc_hypre_boomeramg_P_max", "4"},
       {"-poisson_pc_hypre_boomeramg_strong_threshold", "0.25"},
+      {"-poisson_pc_hypre_boomeramg_agg_nl", "1"},
+      {"-poisson_pc_hypre_boomeramg_relax_type_all", "Chebyshev"},
   };
   for (const auto& [name, value] : amg_defaults) {
     PetscBool given = PETSC_FALSE;
