@@ -75,18 +75,22 @@ void declare_ibm_keys(Schema& s, const CaseFile& file) {
       .describe("Courant number of the time step");
   s.real("run.end_time")
       .with_unit("d_eq/U")
-      .positive()
-      .by_default(60.0)
-      .describe("the longest run, in convective times (rotation: 1/Omega)");
+      .at_least(0)
+      .by_default(0.0)
+      .describe(
+          "the longest run, in convective times (rotation: 1/Omega); 0: five flow-through "
+          "times, room for the steady test's two windows and more");
   s.real("run.steady_tolerance")
       .positive()
       .by_default(1e-3)
       .describe("steady when the coefficients' window means change by less than this");
   s.real("run.steady_window")
-      .with_unit("d_eq/U")
+      .with_unit("flow-through times")
       .positive()
-      .by_default(5.0)
-      .describe("the averaging window");
+      .by_default(1.0)
+      .describe(
+          "the averaging window, in flow-through times (domain length / U; rotation: domain "
+          "width / the largest surface speed): steady when two successive windows agree");
   s.integer("run.shedding_periods")
       .at_least(2)
       .by_default(std::int64_t{5})
@@ -181,7 +185,10 @@ SingleParticle build_single_particle(const Case& c, MPI_Comm comm) {
                                       std::move(body), c.string("ibm.kernel"), forcing);
   if (!p.rotation) p.solver->set_velocity([&](const Vec3&) { return p.stream; });
   p.end_time = c.real("run.end_time") * (p.rotation ? 1.0 : d);
-  p.steady_window = c.real("run.steady_window") * (p.rotation ? 1.0 : d);
+  p.flow_through_time =
+      p.rotation ? 2 * p.domain.lateral * d / speed : (p.domain.upstream + p.domain.downstream) * d;
+  p.steady_window = c.real("run.steady_window") * p.flow_through_time;
+  if (p.end_time == 0) p.end_time = 5 * p.flow_through_time;
   p.steady_tolerance = c.real("run.steady_tolerance");
   p.output_every = long(c.integer("output.forces_every"));
   p.shedding_periods = int(c.integer("run.shedding_periods"));
