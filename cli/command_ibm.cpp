@@ -9,6 +9,7 @@
 #include <deque>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -114,8 +115,25 @@ void write_ibm_checkpoint(const std::filesystem::path& path, const ibm::DirectFo
   h5.close();
 }
 
+// The resolved case without its [run] and [output] sections: what a restart may not change.
+std::string physical_case(const std::string& resolved) {
+  std::string kept, line;
+  std::istringstream in(resolved);
+  bool keep = true;
+  while (std::getline(in, line)) {
+    if (line.rfind("[", 0) == 0)
+      keep = line.rfind("[run]", 0) != 0 && line.rfind("[output]", 0) != 0;
+    if (keep) kept += line + "\n";
+  }
+  return kept;
+}
+
 std::deque<Sample> read_ibm_checkpoint(const std::filesystem::path& path,
-                                       ibm::DirectForcing& solver) {
+                                       ibm::DirectForcing& solver, const std::string& case_text) {
+  if (physical_case(read_hdf5_string_attribute(path, "case")) != physical_case(case_text))
+    throw InputError("--restart " + path.string() +
+                     ": the checkpoint is of another case (its particle, flow, grid or ibm "
+                     "settings differ; only [run] and [output] may change on a restart)");
   solver.read_state(path);
   const Hdf5Dataset rows = read_hdf5_dataset(path, "/samples");
   std::deque<Sample> samples;
@@ -146,7 +164,7 @@ int run_ibm(const IbmOptions& ibm_options) {
   if (!ibm_options.restart.empty()) {
     if (!std::filesystem::exists(ibm_options.restart))
       throw InputError("--restart " + ibm_options.restart + ": no such file");
-    samples = read_ibm_checkpoint(ibm_options.restart, solver);
+    samples = read_ibm_checkpoint(ibm_options.restart, solver, c.resolved_toml());
     spdlog::info("restarted from {} at t = {:.6g} (step {})", ibm_options.restart, solver.time(),
                  solver.step_count());
   }

@@ -112,6 +112,12 @@ TEST_F(IbmCommand, RestartContinuesBitForBit) {
     EXPECT_LT(largest, 1e-6 * scale) << name << " on 2 ranks";
   }
   EXPECT_EQ(summary(whole)["CD"].get<double>(), summary(second)["CD"].get<double>());
+  // A checkpoint of another case is refused before any output.
+  const auto other = dir / "other";
+  r = test::run("ibm " + c + restart + " --set flow.reynolds=60 -o " + other.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("the checkpoint is of another case"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(other));
   EXPECT_NEAR(summary(whole)["CD"].get<double>(), summary(second_mpi)["CD"].get<double>(),
               1e-7 * summary(whole)["CD"].get<double>());
 }
