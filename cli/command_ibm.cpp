@@ -190,7 +190,9 @@ int run_ibm(const IbmOptions& ibm_options) {
   const long checkpoint_every =
       p.checkpoint_every > 0 ? std::max(1L, std::lround(p.checkpoint_every / dt)) : 0;
   std::vector<std::string> field_files;
+  long fields_step = -1;  // the step of the last snapshot
   auto write_fields = [&] {
+    fields_step = solver.step_count();
     const std::string name = fmt::format("fields_{:06d}.h5", solver.step_count());
     solver.write_fields(dir / name, case_text);
     field_files.push_back(name);
@@ -247,9 +249,7 @@ int run_ibm(const IbmOptions& ibm_options) {
     progress.update(solver.step_count() - first_step, t);
   }
   progress.finish();
-  if (field_files.empty() ||
-      !field_files.back().ends_with(fmt::format("{:06d}.xmf", solver.step_count())))
-    write_fields();  // the final field, unless just written
+  if (fields_step != solver.step_count()) write_fields();  // the final field, unless just written
   write_ibm_checkpoint(dir / "checkpoint.h5", solver, samples, case_text);
   if (csv.is_open()) {
     csv.close();
