@@ -1,8 +1,11 @@
 // `shapeflow dem CASE.toml -o DIR [--restart CHECKPOINT]`: a DEM-only run. Writes particle
 // snapshots (HDF5 + XDMF), energies.csv, checkpoints and summary.json.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <mpi.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -40,6 +43,41 @@ double bytes_per_particle(const dem::DemSystem& s) {
   return particles + sub_bytes + pairs;
 }
 
+// Particles, ghosts, step time and time in messages of every rank, and what they add up to: the
+// load balance of a distributed run. Collective.
+Json load_balance(const dem::DemSystem& s, double stepping) {
+  const int size = Runtime::size();
+  const double mine[4] = {double(s.particles.size()), double(s.ghosts()), stepping,
+                          s.communication_seconds()};
+  std::vector<double> all(4 * std::size_t(size));
+  MPI_Allgather(mine, 4, MPI_DOUBLE, all.data(), 4, MPI_DOUBLE, MPI_COMM_WORLD);
+  std::vector<double> particles, ghosts, step_time, communication;
+  for (int r = 0; r < size; ++r) {
+    particles.push_back(all[4 * r]);
+    ghosts.push_back(all[4 * r + 1]);
+    step_time.push_back(all[4 * r + 2]);
+    communication.push_back(all[4 * r + 3]);
+  }
+  auto mean = [](const std::vector<double>& v) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    return sum / double(v.size());
+  };
+  auto largest = [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); };
+  const auto& dims = s.decomposition().dims();
+  Json j;
+  j["ranks"] = size;
+  j["layout"] = {dims[0], dims[1], dims[2]};
+  j["particles"] = particles;
+  j["ghosts"] = ghosts;
+  j["step_time"] = step_time;
+  j["communication_time"] = communication;
+  j["particle_imbalance"] = mean(particles) > 0 ? largest(particles) / mean(particles) : 1.0;
+  j["time_imbalance"] = mean(step_time) > 0 ? largest(step_time) / mean(step_time) : 1.0;
+  j["communication_share"] = mean(step_time) > 0 ? mean(communication) / mean(step_time) : 0.0;
+  return j;
+}
+
 int run_dem(const DemOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const CaseFile file = CaseFile::load(options.common.case_file, options.common.overrides);
@@ -57,10 +95,11 @@ int run_dem(const DemOptions& options) {
 
   const auto dir = prepare_output_dir(options.common);
   const std::string case_text = c.resolved_toml();
+  const long particle_count = system.energies().particles;
   spdlog::info(
       "{} particles of {} types; time step {:.3g} s resolves a contact at {:.3g} m/s in "
       "{:.0f} steps (Rayleigh time {:.0f} steps)",
-      system.particles.size(), system.types().size(), system.settings().time_step, run.impact_speed,
+      particle_count, system.types().size(), system.settings().time_step, run.impact_speed,
       run.steps_per_contact, run.steps_per_rayleigh);
 
   const double dt = system.settings().time_step;
@@ -73,7 +112,7 @@ int run_dem(const DemOptions& options) {
 
   dem::SnapshotSeries series;
   dem::EnergyLog energies(dir / "energies.csv");
-  if (Runtime::rank() == 0) energies.write(system);
+  energies.write(system);
   write_snapshot(dir, system, case_text, series);
   Progress progress("dem", total_steps - system.step_count());
   const long first = system.step_count();
@@ -93,14 +132,12 @@ int run_dem(const DemOptions& options) {
           std::max(std::abs(initial_energy), e.translational + e.rotational + 1e-300);
       if (system.conserves_energy() &&
           e.total() > initial_energy + run.energy_growth_limit * scale) {
-        const std::size_t p = system.most_energetic_particle();
-        const Vec3& x = system.particles.position[p];
+        const auto [id, x] = system.most_energetic_particle();
         throw Error(fmt::format(
             "step {} (t = {:.6g} s): the total energy rose from {:.6g} J to {:.6g} J: the run is "
             "unstable (most energetic: particle {} at ({:.4g}, {:.4g}, {:.4g})); reduce "
             "dem.time_step",
-            n, system.time(), initial_energy, e.total(), system.particles.id[p], x.x(), x.y(),
-            x.z()));
+            n, system.time(), initial_energy, e.total(), id, x.x(), x.y(), x.z()));
       }
       max_energy = std::max(max_energy, e.total());
     }
@@ -121,7 +158,7 @@ int run_dem(const DemOptions& options) {
   const dem::Energies e = system.energies();
   Json summary;
   summary["provenance"] = provenance("dem", options.common.case_file);
-  summary["particles"] = system.particles.size();
+  summary["particles"] = e.particles;
   summary["steps"] = system.step_count() - first;
   summary["time"] = system.time();
   summary["time_step"] = dt;
@@ -137,11 +174,24 @@ int run_dem(const DemOptions& options) {
   summary["neighbour_rebuilds"] = system.neighbours().rebuilds();
   summary["wall_time"] = wall;
   summary["step_time"] = stepping;
+  const Json balance = load_balance(system, stepping);
+  const double slowest =
+      *std::max_element(balance["step_time"].begin(), balance["step_time"].end());
   summary["particle_steps_per_second"] =
-      double(system.particles.size()) * double(system.step_count() - first) / stepping;
+      double(e.particles) * double(system.step_count() - first) / slowest;
+  summary["load_balance"] = balance;
   summary["bytes_per_particle"] = bytes_per_particle(system);
   summary["files"] = {"particles.xmf", "energies.csv", "checkpoint.h5"};
   if (Runtime::rank() == 0) write_summary(dir, summary);
+  if (Runtime::size() > 1)
+    spdlog::info(
+        "load balance over {} ranks ({} x {} x {}): particles per rank {} (largest / mean "
+        "{:.3f}), step time largest / mean {:.3f}, communication {:.1f}% of a step",
+        Runtime::size(), balance["layout"][0].get<int>(), balance["layout"][1].get<int>(),
+        balance["layout"][2].get<int>(),
+        fmt::join(balance["particles"].get<std::vector<double>>(), " "),
+        balance["particle_imbalance"].get<double>(), balance["time_imbalance"].get<double>(),
+        100 * balance["communication_share"].get<double>());
   spdlog::info("{} steps in {:.1f} s ({:.3g} particle-steps/s); wrote {}",
                system.step_count() - first, wall,
                summary["particle_steps_per_second"].get<double>(), (dir / "summary.json").string());

@@ -44,8 +44,23 @@ int main(int argc, char** argv) {
     Runtime runtime(petsc);
     rank = Runtime::rank();
     configure_logging(rank, Runtime::size());
-    for (auto& command : commands)
-      if (command.app->parsed()) return command.run();
+    for (auto& command : commands) {
+      if (!command.app->parsed()) continue;
+      try {
+        return command.run();
+      } catch (const InputError&) {
+        throw;  // the same on every rank: they all stop
+      } catch (const std::exception& e) {
+        // A failure on one rank (an instability, a particle through a wall) leaves the others
+        // waiting in a collective: stop them all, as LAMMPS's error->one does.
+        if (Runtime::size() > 1) {
+          std::fprintf(stderr, "shapeflow: error on rank %d: %s\n", rank, e.what());
+          std::fflush(stderr);
+          MPI_Abort(MPI_COMM_WORLD, 1);
+        }
+        throw;
+      }
+    }
   } catch (const InputError& e) {
     // Every rank read the same input; one message is enough.
     if (rank == 0) std::fprintf(stderr, "shapeflow: error: %s\n", e.what());

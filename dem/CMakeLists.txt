@@ -1,4 +1,5 @@
 # dem: particles, rigid-body integrators, contacts, walls, the DEM time loop. Depends on core only.
+# Distributed over MPI ranks by a spatial decomposition (decomposition, particle_exchange).
 add_library(shapeflow_dem
   rotation/rotation_integrator.cpp
   rotation/zhao_van_wachem_2013.cpp
@@ -10,6 +11,8 @@ add_library(shapeflow_dem
   particle_type.cpp
   wall.cpp
   neighbour_list.cpp
+  decomposition.cpp
+  particle_exchange.cpp
   system.cpp
   placement.cpp
   dem_case.cpp

@@ -3,6 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <mpi.h>
 
 #include "core/error.hpp"
 #include "core/shapes/shape_factory.hpp"
@@ -51,6 +55,11 @@ void declare_dem_keys(Schema& s, const CaseFile& file) {
       .describe(
           "stop when the total energy exceeds its largest allowed value by this fraction "
           "(checked only without moving walls or external forces)");
+  s.real_list("dem.processors")
+      .by_default(std::vector<double>{0, 0, 0})
+      .describe(
+          "MPI ranks along x, y and z (as LAMMPS's processors command); 0: PETSc decides, with "
+          "every rank's part at least a halo wide");
   s.integer("dem.seed")
       .at_least(0)
       .by_default(std::int64_t{1})
@@ -239,6 +248,24 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
   for (std::size_t k = 0; k < types.size(); ++k)
     fastest = std::max(fastest, placement.place(c, "types." + run.type_names[k] + ".", int(k),
                                                 domain, system.particles));
+  // Every rank placed every particle (the same, from the same seed); each keeps its own.
+  const std::vector<double>& processors = c.real_list("dem.processors");
+  std::array<int, 3> layout{0, 0, 0};
+  for (std::size_t k = 0; k < processors.size(); ++k) {
+    if (processors.size() != 3 || processors[k] < 0 || processors[k] != std::floor(processors[k]))
+      c.fail("dem.processors", "give three whole numbers of ranks (0: PETSc decides)");
+    layout[k] = int(processors[k]);
+  }
+  int ranks;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (layout[0] * layout[1] * layout[2] != 0 && layout[0] * layout[1] * layout[2] != ranks)
+    c.fail("dem.processors", fmt::format("{} x {} x {} ranks, but the run has {}", layout[0],
+                                         layout[1], layout[2], ranks));
+  try {
+    system.distribute(Decomposition::with_min_width(MPI_COMM_WORLD, domain, system.halo(), layout));
+  } catch (const InputError& e) {
+    c.fail("dem.processors", e.what());
+  }
   system.initialise();
 
   // Time-step check against the stiffest pair (issue 3: at least 10 steps per contact).

@@ -43,7 +43,9 @@ void write_series(const std::filesystem::path& dir, const SnapshotSeries& series
 void write_snapshot(const std::filesystem::path& dir, const DemSystem& system,
                     const std::string& case_text, SnapshotSeries& series) {
   const Particles& p = system.particles;
-  const std::size_t n = p.size();
+  const std::size_t n = p.size();  // this rank's; the file holds every rank's
+  long total = long(n);
+  MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
   const std::string name = fmt::format("particles_{:06d}", series.snapshots.size());
   Hdf5Writer h5(dir / (name + ".h5"), MPI_COMM_WORLD);
   h5.attribute("code_version", code_version());
@@ -72,7 +74,11 @@ void write_snapshot(const std::filesystem::path& dir, const DemSystem& system,
                 1);
   h5.write_rows("/type", rows(n, 1, [&](std::size_t i, auto& o) { o.push_back(p.type[i]); }), 1);
   h5.close();
-  std::string xml = xdmf_point_set(name + ".h5", "/position", long(n),
+  series.snapshots.emplace_back(system.time(), name + ".xmf");
+  int rank;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0) return;
+  std::string xml = xdmf_point_set(name + ".h5", "/position", total,
                                    {{"velocity", "/velocity", 3},
                                     {"angular_velocity", "/angular_velocity", 3},
                                     {"quaternion", "/quaternion", 4},
@@ -85,11 +91,15 @@ void write_snapshot(const std::filesystem::path& dir, const DemSystem& system,
               fmt::format("<Grid Name=\"points\" GridType=\"Uniform\">\n      <Time Value=\"{}\"/>",
                           system.time()));
   write_xdmf(dir / (name + ".xmf"), xml);
-  series.snapshots.emplace_back(system.time(), name + ".xmf");
   write_series(dir, series);
 }
 
-EnergyLog::EnergyLog(const std::filesystem::path& path) : path_(path), out_(partial_path(path)) {
+EnergyLog::EnergyLog(const std::filesystem::path& path) : path_(path) {
+  int rank;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  writer_ = rank == 0;
+  if (!writer_) return;
+  out_.open(partial_path(path));
   if (!out_) throw Error("could not open " + partial_path(path).string());
   out_ << "time,step,translational,rotational,elastic,potential,total,momentum_x,momentum_y,"
           "momentum_z,angular_momentum_x,angular_momentum_y,angular_momentum_z,contacts,"
@@ -98,15 +108,17 @@ EnergyLog::EnergyLog(const std::filesystem::path& path) : path_(path), out_(part
 
 void EnergyLog::write(const DemSystem& s) {
   const Energies e = s.energies();
+  if (!writer_) return;
   out_ << fmt::format(
       "{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}"
       ",{},{}\n",
       s.time(), s.step_count(), e.translational, e.rotational, e.elastic, e.potential, e.total(),
       e.momentum.x(), e.momentum.y(), e.momentum.z(), e.angular_momentum.x(),
-      e.angular_momentum.y(), e.angular_momentum.z(), s.contacts(), s.neighbours().rebuilds());
+      e.angular_momentum.y(), e.angular_momentum.z(), e.contacts, s.neighbours().rebuilds());
 }
 
 void EnergyLog::close() {
+  if (!writer_) return;
   out_.close();
   commit_partial(path_);
 }
@@ -116,11 +128,18 @@ void write_checkpoint(const std::filesystem::path& path, DemSystem& system,
   const DemSystem::State state = system.checkpoint();
   const Particles& p = system.particles;
   const std::size_t n = p.size();
+  // Each rank writes its particles and the histories of their contacts (a contact across two
+  // ranks twice, the same); rank 0 the time and the walls.
+  int rank;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const bool first = rank == 0;
   Hdf5Writer h5(path, MPI_COMM_WORLD);
   h5.attribute("code_version", code_version());
   h5.attribute("case", case_text);
-  h5.attribute("format", "shapeflow-dem-checkpoint-1");
-  h5.write_rows("/time_steps", std::vector<double>{state.time, double(state.steps)}, 1);
+  h5.attribute("format", "shapeflow-dem-checkpoint-2");
+  h5.write_rows(
+      "/time_steps",
+      first ? std::vector<double>{state.time, double(state.steps)} : std::vector<double>{}, 1);
   h5.write_rows("/particles/id",
                 rows(n, 1, [&](std::size_t i, auto& o) { o.push_back(double(p.id[i])); }), 1);
   h5.write_rows("/particles/type",
@@ -139,17 +158,25 @@ void write_checkpoint(const std::filesystem::path& path, DemSystem& system,
                      }),
                 4);
   h5.write_rows("/walls/point",
-                rows(state.wall_points.size(), 3,
+                rows(first ? state.wall_points.size() : 0, 3,
                      [&](std::size_t i, auto& o) { push(o, state.wall_points[i]); }),
                 3);
   auto history_row = [](const ContactHistory& h, std::vector<double>& o) {
     o.insert(o.end(),
              {h.tangential_force[0], h.tangential_force[1], h.tangential_force[2], h.max_overlap});
   };
-  h5.write_rows("/walls/history",
-                rows(state.wall_history.size(), 4,
-                     [&](std::size_t i, auto& o) { history_row(state.wall_history[i], o); }),
-                4);
+  h5.write_rows("/walls/keys",
+                rows(state.wall_history.size(), 2,
+                     [&](std::size_t i, auto& o) {
+                       o.insert(o.end(), {double(state.wall_history[i].sub),
+                                          double(state.wall_history[i].wall)});
+                     }),
+                2);
+  h5.write_rows(
+      "/walls/history",
+      rows(state.wall_history.size(), 4,
+           [&](std::size_t i, auto& o) { history_row(state.wall_history[i].history, o); }),
+      4);
   h5.write_rows(
       "/contacts/keys",
       rows(state.pair_history.size(), 2,
@@ -168,7 +195,8 @@ void write_checkpoint(const std::filesystem::path& path, DemSystem& system,
 void read_checkpoint(const std::filesystem::path& path, DemSystem& system) {
   if (!std::filesystem::exists(path))
     throw InputError("--restart: no such checkpoint: " + path.string());
-  if (read_hdf5_string_attribute(path, "format") != "shapeflow-dem-checkpoint-1")
+  const std::string format = read_hdf5_string_attribute(path, "format");
+  if (format != "shapeflow-dem-checkpoint-1" && format != "shapeflow-dem-checkpoint-2")
     throw InputError("--restart: " + path.string() +
                      " is not a shapeflow DEM checkpoint of a known version");
   auto read = [&](const std::string& name) { return read_hdf5_dataset(path, name).values; };
@@ -186,7 +214,6 @@ void read_checkpoint(const std::filesystem::path& path, DemSystem& system) {
                  Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]),
                  {w[3 * i], w[3 * i + 1], w[3 * i + 2]});
   }
-  system.particles = restored;
   DemSystem::State state;
   state.time = ts[0];
   state.steps = long(ts[1]);
@@ -201,8 +228,23 @@ void read_checkpoint(const std::filesystem::path& path, DemSystem& system) {
     c.max_overlap = h[4 * i + 3];
     return c;
   };
-  for (std::size_t i = 0; i < wall_history.size() / 4; ++i)
-    state.wall_history.push_back(history(wall_history, i));
+  const std::size_t walls = system.walls().size();
+  if (format == "shapeflow-dem-checkpoint-1") {  // every sub-sphere x wall, in particle order
+    std::size_t a = 0;
+    for (std::size_t i = 0; i < restored.size(); ++i)
+      for (std::size_t k = 0; k < system.types()[restored.type[i]].spheres.size(); ++k, ++a)
+        for (std::size_t w = 0; w < walls && (a * walls + w) * 4 < wall_history.size(); ++w)
+          if (const ContactHistory h = history(wall_history, a * walls + w); h.max_overlap != 0)
+            state.wall_history.push_back({restored.id[i] * 1024 + std::int64_t(k), int(w), h});
+  } else {
+    const auto wall_keys = read("/walls/keys");
+    for (std::size_t i = 0; i < wall_history.size() / 4; ++i)
+      state.wall_history.push_back(
+          {std::int64_t(wall_keys[2 * i]), int(wall_keys[2 * i + 1]), history(wall_history, i)});
+  }
+  // Every rank has read every particle: each keeps its own, whatever the ranks that wrote them.
+  system.particles = restored;
+  system.keep_owned();
   const auto keys = read("/contacts/keys"), pair_history = read("/contacts/history");
   for (std::size_t i = 0; i < pair_history.size() / 4; ++i)
     state.pair_history.push_back(

@@ -28,6 +28,7 @@ class EnergyLog {
  private:
   std::filesystem::path path_;
   std::ofstream out_;
+  bool writer_ = false;  // rank 0 writes; every rank computes the energies
 };
 
 void write_checkpoint(const std::filesystem::path& path, DemSystem& system,

@@ -18,6 +18,8 @@ std::vector<NeighbourList::KeyedHistory> NeighbourList::active_histories() const
   for (const auto& p : pairs_)
     if (p.history.max_overlap > 0 && p.a < int(key_a_.size()) && p.b < int(key_a_.size()))
       active.push_back({key_a_[p.a], key_a_[p.b], p.history});
+  // Those a restart gave back and no rebuild has used yet are current too.
+  active.insert(active.end(), restored_.begin(), restored_.end());
   return active;
 }
 
@@ -35,12 +37,11 @@ struct PairKeyHash {
 };
 }  // namespace
 
-void NeighbourList::rebuild(const SubSpheres& s) {
+void NeighbourList::rebuild(const SubSpheres& s, std::size_t local) {
   ++rebuilds_;
   // The histories of the current contacts, by the pair's stable keys.
   std::unordered_map<std::pair<std::int64_t, std::int64_t>, ContactHistory, PairKeyHash> kept;
   for (const auto& p : active_histories()) kept[{p.a, p.b}] = p.history;
-  for (const auto& p : restored_) kept[{p.a, p.b}] = p.history;
   restored_.clear();
   reference_ = s.centre;
   key_a_ = s.key;
@@ -96,6 +97,7 @@ void NeighbourList::rebuild(const SubSpheres& s) {
   // Candidates ka (of sub-sphere a) and k in cell order.
   auto add = [&](int ka, int k) {
     if (binned_owner[ka] == binned_owner[k]) return;
+    if (std::size_t(order[ka]) >= local && std::size_t(order[k]) >= local) return;
     const double cutoff = binned_radius[ka] + binned_radius[k] + skin_;
     const Vec3 d = any_periodic ? domain_.minimum_image(binned_centre[ka] - binned_centre[k])
                                 : Vec3(binned_centre[ka] - binned_centre[k]);

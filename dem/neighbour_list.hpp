@@ -2,6 +2,7 @@
 // Broad phase: a Verlet list of sub-sphere pairs built on linked cells (O(N)) and rebuilt when a
 // sub-sphere has moved more than half the skin since the last build. Each pair carries its
 // contact history, which survives a rebuild and is dropped when the contact ends.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -38,7 +39,9 @@ class NeighbourList {
  public:
   NeighbourList(const Domain& domain, double skin) : domain_(domain), skin_(skin) {}
   bool needs_rebuild(const SubSpheres& s) const;
-  void rebuild(const SubSpheres& s);
+  // Sub-spheres from index `local` on are ghosts (other ranks' particles): no pair of two ghosts
+  // is listed.
+  void rebuild(const SubSpheres& s, std::size_t local = SIZE_MAX);
   std::vector<NeighbourPair>& pairs() { return pairs_; }
   const std::vector<NeighbourPair>& pairs() const { return pairs_; }
   long rebuilds() const { return rebuilds_; }

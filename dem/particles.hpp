@@ -23,6 +23,26 @@ struct Particles {
   std::vector<Vec3> external_torque;
 
   std::size_t size() const { return id.size(); }
+  // Applies f to every per-particle array (those of the external loads when enabled), for
+  // operations that treat all fields alike: reordering, truncating, appending.
+  template <class F>
+  void for_each_field(F&& f) {
+    f(id);
+    f(type);
+    f(position);
+    f(velocity);
+    f(orientation);
+    f(omega_body);
+    f(force);
+    f(torque);
+    if (external_loads_) {
+      f(external_force);
+      f(external_torque);
+    }
+  }
+  void resize(std::size_t n) {
+    for_each_field([n](auto& field) { field.resize(n); });
+  }
   bool has_external_loads() const { return external_loads_; }
   void enable_external_loads() {
     external_loads_ = true;

@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <mpi.h>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <unordered_map>
 
 #include "core/error.hpp"
 #include "dem/contact/normal_laws.hpp"
@@ -35,6 +38,7 @@ DemSystem::DemSystem(std::vector<ParticleType> types, std::vector<Material> mate
       normal_(std::move(normal)),
       rotation_(std::move(rotation)),
       settings_(settings),
+      decomposition_(domain),
       neighbours_(domain, settings.skin > 0 ? settings.skin : default_skin(types_)),
       any_periodic_(domain.periodic[0] || domain.periodic[1] || domain.periodic[2]) {
   for (const auto& t : types_) {
@@ -226,8 +230,10 @@ void DemSystem::contact(const Law& law, NeighbourPair& pair, Tally& tally) {
     particles.torque[i] += arm_i.cross(f);  // paper eq 9
     particles.torque[j] -= arm_j.cross(f);
   }
-  tally.elastic += 0.4 * fn * overlap;
-  ++tally.contacts;
+  // A contact with a ghost is also computed on the ghost's rank: each rank counts half of it.
+  const int share = 2 - int(std::size_t(b) >= local_subs_ || std::size_t(a) >= local_subs_);
+  tally.elastic += 0.2 * share * fn * overlap;
+  tally.contacts += share;
 }
 
 template <class Law>
@@ -270,7 +276,7 @@ void DemSystem::wall_contact(const Law& law, int a, const Wall& wall, ContactHis
                                v_rel + s.overlap_rate * n, fn, settings_.time_step, history);
   apply(i, fn * n + ft, arm);
   tally.elastic += 0.4 * fn * overlap;
-  ++tally.contacts;
+  tally.contacts += 2;
 }
 
 // Particles in the order of the cells they lie in (z, then y, then x), so that the two particles of
@@ -297,49 +303,85 @@ void DemSystem::sort_particles() {
   for (std::size_t p = 0; p < n; ++p) order[p] = p;
   std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return key[a] < key[b]; });
 
-  // Wall histories move with their sub-spheres: each particle's block of sub-spheres x walls.
-  const std::size_t nw = walls_.size();
-  std::vector<std::size_t> first_sub(n + 1, 0);
-  for (std::size_t p = 0; p < n; ++p)
-    first_sub[p + 1] = first_sub[p] + types_[particles.type[p]].spheres.size();
-  std::vector<ContactHistory> history;
-  std::vector<std::uint8_t> active;
-  history.reserve(wall_history_.size());
-  active.reserve(wall_active_.size());
-  for (std::size_t p : order)
-    for (std::size_t k = first_sub[p] * nw; k < first_sub[p + 1] * nw; ++k) {
-      history.push_back(wall_history_[k]);
-      active.push_back(wall_active_[k]);
-    }
-  wall_history_.swap(history);
-  wall_active_.swap(active);
-  auto permute = [&](auto& field) {
+  particles.for_each_field([&](auto& field) {
     auto copy = field;
     for (std::size_t i = 0; i < n; ++i) field[i] = copy[order[i]];
-  };
-  permute(particles.id);
-  permute(particles.type);
-  permute(particles.position);
-  permute(particles.velocity);
-  permute(particles.orientation);
-  permute(particles.omega_body);
-  permute(particles.force);
-  permute(particles.torque);
-  if (particles.has_external_loads()) {
-    permute(particles.external_force);
-    permute(particles.external_torque);
-  }
+  });
   ++sort_count_;
 }
 
+bool DemSystem::any_rank(bool flag) {
+  if (!exchange_) return flag;
+  const auto start = std::chrono::steady_clock::now();
+  int value = flag;
+  MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_INT, MPI_MAX, decomposition_.comm());
+  vote_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return value != 0;
+}
+
+// The histories of the wall contacts of this rank's sub-spheres, by key, and those a restart
+// gave back.
+std::vector<KeyedWallHistory> DemSystem::keyed_wall_histories() const {
+  std::vector<KeyedWallHistory> keyed = restored_wall_history_;
+  const std::size_t nw = walls_.size();
+  if (wall_history_.size() != subs_.size() * nw) return keyed;
+  for (std::size_t a = 0; a < local_subs_; ++a)
+    for (std::size_t w = 0; w < nw; ++w)
+      if (wall_history_[a * nw + w].max_overlap != 0)
+        keyed.push_back({subs_.key[a], int(w), wall_history_[a * nw + w]});
+  return keyed;
+}
+
+void DemSystem::apply_wall_histories(const std::vector<KeyedWallHistory>& histories) {
+  const std::size_t nw = walls_.size();
+  wall_history_.assign(subs_.size() * nw, ContactHistory{});
+  wall_active_.assign(wall_history_.size(), 0);
+  if (histories.empty()) return;
+  std::unordered_map<std::int64_t, std::size_t> slot;  // key * walls + wall -> history
+  for (std::size_t h = 0; h < histories.size(); ++h)
+    slot[histories[h].sub * std::int64_t(nw) + histories[h].wall] = h;
+  for (std::size_t a = 0; a < local_subs_; ++a)
+    for (std::size_t w = 0; w < nw; ++w) {
+      auto it = slot.find(subs_.key[a] * std::int64_t(nw) + std::int64_t(w));
+      if (it == slot.end()) continue;
+      wall_history_[a * nw + w] = histories[it->second].history;
+      wall_active_[a * nw + w] = 1;
+    }
+}
+
+// A new neighbour list: the particles go to the ranks that own them (with their contact
+// histories), are put in cell order, and the other ranks' particles near this rank's box come in
+// as ghosts. Called with `particles` holding this rank's particles only.
+void DemSystem::rebuild() {
+  std::vector<NeighbourList::KeyedHistory> pair_histories = neighbours_.active_histories();
+  std::vector<KeyedWallHistory> wall_histories = keyed_wall_histories();
+  restored_wall_history_.clear();
+  if (exchange_) {
+    exchange_->migrate(particles, pair_histories, wall_histories);
+    ++sort_count_;  // other particles: the sub-spheres' owners and keys are refreshed
+  }
+  sort_particles();
+  const std::size_t locals = particles.size();
+  if (exchange_) exchange_->build_ghosts(particles, halo());
+  ghosts_current_ = true;
+  refresh_particles();
+  local_subs_ = 0;
+  for (std::size_t p = 0; p < locals; ++p) local_subs_ += types_[particles.type[p]].spheres.size();
+  neighbours_.restore(pair_histories);
+  neighbours_.rebuild(subs_, local_subs_);
+  apply_wall_histories(wall_histories);
+  rebuild_wall_list();
+}
+
 void DemSystem::compute_forces() {
+  const std::size_t locals = particles.size();
+  // Whether to expect ghosts is decided alike on every rank (a rank may hold no particles).
+  if (exchange_ && ghosts_current_) exchange_->append_ghosts(particles);
   refresh_particles();
   const double half_skin = 0.5 * neighbours_.skin();
-  if (largest_displacement2_ > half_skin * half_skin || walls_moved()) {
-    sort_particles();
-    refresh_particles();
-    neighbours_.rebuild(subs_);
-    rebuild_wall_list();
+  if (any_rank(largest_displacement2_ > half_skin * half_skin || walls_moved())) {
+    particles.resize(locals);
+    rebuild();
   }
   Tally tally;
   with_normal_law(*normal_, [&](const auto& law) {
@@ -351,7 +393,7 @@ void DemSystem::compute_forces() {
     wall_contacts(law, tally);
   });
   elastic_ = tally.elastic;
-  contacts_ = tally.contacts;
+  contact_halves_ = tally.contacts;
 }
 
 // A wall that moved more than half the skin since the wall list was built could reach a
@@ -375,7 +417,7 @@ void DemSystem::rebuild_wall_list() {
   for (std::size_t w = 0; w < nw; ++w) {
     wall_reference_[w] = walls_[w].point;
     const Vec3 point = walls_[w].point, normal = walls_[w].normal;
-    for (std::size_t a = 0; a < subs_.size(); ++a)
+    for (std::size_t a = 0; a < local_subs_; ++a)
       if ((subs_.centre[a] - point).dot(normal) < subs_.radius[a] + skin ||
           wall_active_[a * nw + w])
         near_wall_.push_back({int(a), int(w)});
@@ -444,15 +486,22 @@ void DemSystem::integrate() {
 
 void DemSystem::step() {
   compute_forces();
+  if (exchange_) particles.resize(particles.size() - exchange_->ghosts());  // forces are kept
   integrate();
   ++steps_;
   time_ += settings_.time_step;
 }
 
 DemSystem::State DemSystem::checkpoint() {
-  State s{time_, steps_, {}, wall_history_, neighbours_.active_histories()};
+  State s{time_, steps_, {}, keyed_wall_histories(), neighbours_.active_histories()};
   for (const auto& w : walls_) s.wall_points.push_back(w.point);
+  // The next step rebuilds without ghosts first: the sub-spheres change, and the wall histories
+  // wait by key for the rebuild, as after a restart.
+  restored_wall_history_ = s.wall_history;
+  wall_history_.clear();
+  wall_active_.clear();
   neighbours_.request_rebuild();
+  ghosts_current_ = false;
   return s;
 }
 
@@ -461,11 +510,55 @@ void DemSystem::restore(const State& s) {
   steps_ = s.steps;
   for (std::size_t w = 0; w < walls_.size() && w < s.wall_points.size(); ++w)
     walls_[w].point = s.wall_points[w];
-  wall_history_ = s.wall_history;
-  wall_active_.clear();  // rebuilt from the histories at the next step
-  subs_order_ = -1;      // the particles were replaced: owners and keys are refreshed
+  restored_wall_history_ = s.wall_history;  // applied at the next rebuild
+  wall_history_.clear();
+  wall_active_.clear();
+  local_subs_ = 0;
+  subs_order_ = -1;  // the particles were replaced: owners and keys are refreshed
   wall_reference_.clear();
   neighbours_.restore(s.pair_history);
+  ghosts_current_ = false;
+}
+
+double DemSystem::halo() const {
+  double largest = 0;
+  for (const auto& t : types_) largest = std::max(largest, t.bounding_radius);
+  return 2 * largest + neighbours_.skin();
+}
+
+void DemSystem::distribute(const Decomposition& decomposition) {
+  if (decomposition.narrowest() < halo())
+    throw InputError(fmt::format(
+        "domain decomposition: a rank's part is {:.4g} m wide, narrower than the halo of {:.4g} m "
+        "(twice the largest particle's bounding radius plus the skin); use fewer ranks",
+        decomposition.narrowest(), halo()));
+  decomposition_ = decomposition;
+  exchange_.reset();
+  if (decomposition_.distributed()) {
+    exchange_ = std::make_unique<ParticleExchange>(decomposition_);
+    // The neighbour search covers this rank's box and its halo; along split periodic directions
+    // the ghosts carry their periodic images.
+    neighbours_ = NeighbourList(decomposition_.search_domain(halo()), neighbours_.skin());
+  }
+  keep_owned();
+}
+
+void DemSystem::keep_owned() {
+  if (!decomposition_.distributed()) return;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (decomposition_.owns(particles.position[i])) {
+      if (kept != i) particles.for_each_field([&](auto& field) { field[kept] = field[i]; });
+      ++kept;
+    }
+  particles.resize(kept);
+  subs_order_ = -1;
+  neighbours_.request_rebuild();
+  ghosts_current_ = false;
+}
+
+double DemSystem::communication_seconds() const {
+  return vote_seconds_ + (exchange_ ? exchange_->seconds() : 0);
 }
 
 Energies DemSystem::energies() const {
@@ -483,23 +576,55 @@ Energies DemSystem::energies() const {
                           (t.is_sphere ? spin : Vec3(particles.orientation[p] * spin));
   }
   e.elastic = elastic_;
+  e.particles = long(particles.size());
+  e.contacts = contact_halves_;
+  if (decomposition_.distributed()) {
+    double sums[10] = {e.translational, e.rotational, e.elastic, e.potential};
+    for (int k = 0; k < 3; ++k) {
+      sums[4 + k] = e.momentum(k);
+      sums[7 + k] = e.angular_momentum(k);
+    }
+    long counts[2] = {e.particles, e.contacts};
+    MPI_Allreduce(MPI_IN_PLACE, sums, 10, MPI_DOUBLE, MPI_SUM, decomposition_.comm());
+    MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_LONG, MPI_SUM, decomposition_.comm());
+    e.translational = sums[0];
+    e.rotational = sums[1];
+    e.elastic = sums[2];
+    e.potential = sums[3];
+    for (int k = 0; k < 3; ++k) {
+      e.momentum(k) = sums[4 + k];
+      e.angular_momentum(k) = sums[7 + k];
+    }
+    e.particles = counts[0];
+    e.contacts = counts[1];
+  }
+  e.contacts /= 2;
   return e;
 }
 
-std::size_t DemSystem::most_energetic_particle() const {
-  std::size_t best = 0;
-  double most = -1;
+DemSystem::Located DemSystem::most_energetic_particle() const {
+  struct {
+    double energy;
+    int rank;
+  } best{-1, decomposition_.rank()};
+  std::size_t here = 0;
   for (std::size_t p = 0; p < particles.size(); ++p) {
     const auto& t = types_[particles.type[p]];
     const double e =
         0.5 * t.mass * particles.velocity[p].squaredNorm() +
         0.5 * particles.omega_body[p].dot(t.inertia.cwiseProduct(particles.omega_body[p]));
-    if (e > most) {
-      most = e;
-      best = p;
+    if (e > best.energy) {
+      best.energy = e;
+      here = p;
     }
   }
-  return best;
+  Located found;
+  if (particles.size() > 0) found = {particles.id[here], particles.position[here]};
+  if (!decomposition_.distributed()) return found;
+  MPI_Allreduce(MPI_IN_PLACE, &best, 1, MPI_DOUBLE_INT, MPI_MAXLOC, decomposition_.comm());
+  double data[4] = {double(found.id), found.position.x(), found.position.y(), found.position.z()};
+  MPI_Bcast(data, 4, MPI_DOUBLE, best.rank, decomposition_.comm());
+  return {std::int64_t(data[0]), Vec3(data[1], data[2], data[3])};
 }
 
 bool DemSystem::conserves_energy() const {
@@ -508,11 +633,13 @@ bool DemSystem::conserves_energy() const {
   // Falling through a periodic direction gains potential energy without bound.
   for (int k = 0; k < 3; ++k)
     if (domain_.periodic[k] && settings_.gravity(k) != 0) return false;
-  for (std::size_t p = 0; p < particles.size() && particles.has_external_loads(); ++p)
-    if (particles.external_force[p].squaredNorm() > 0 ||
-        particles.external_torque[p].squaredNorm() > 0)
-      return false;
-  return true;
+  int loaded = 0;
+  for (std::size_t p = 0; p < particles.size() && particles.has_external_loads() && !loaded; ++p)
+    loaded = particles.external_force[p].squaredNorm() > 0 ||
+             particles.external_torque[p].squaredNorm() > 0;
+  if (decomposition_.distributed())
+    MPI_Allreduce(MPI_IN_PLACE, &loaded, 1, MPI_INT, MPI_MAX, decomposition_.comm());
+  return !loaded;
 }
 
 double DemSystem::steps_per_contact(double speed) const {

@@ -2,6 +2,8 @@
 // The DEM: particle types, particles, walls and the contact laws, advanced in time by
 //   compute_forces()  gravity, external forces, sub-sphere contacts and wall contacts at step n;
 //   integrate()       translation by symplectic Euler, rotation by the chosen quaternion scheme.
+// Distributed over MPI ranks (distribute()), `particles` holds this rank's particles; the
+// neighbours' particles near its box come in as ghosts inside step() (dem/particle_exchange.hpp).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -9,8 +11,10 @@
 
 #include "dem/contact/normal_model.hpp"
 #include "dem/contact/pair_properties.hpp"
+#include "dem/decomposition.hpp"
 #include "dem/domain.hpp"
 #include "dem/neighbour_list.hpp"
+#include "dem/particle_exchange.hpp"
 #include "dem/particle_type.hpp"
 #include "dem/particles.hpp"
 #include "dem/rotation/rotation_integrator.hpp"
@@ -25,8 +29,9 @@ struct DemSettings {
   double max_overlap_fraction = 0.5;  // of the smaller radius: beyond it the run stops
 };
 
-struct Energies {
+struct Energies {  // over all ranks
   double translational = 0, rotational = 0, elastic = 0, potential = 0;
+  long particles = 0, contacts = 0;
   Vec3 momentum = Vec3::Zero();
   Vec3 angular_momentum = Vec3::Zero();  // about the origin
   double total() const { return translational + rotational + elastic + potential; }
@@ -40,14 +45,33 @@ class DemSystem {
 
   Particles particles;
 
+  // Spreads the particles over the ranks of `decomposition`: from then on each rank keeps the
+  // particles it owns. Call before initialise(), with every rank holding every particle (as the
+  // placement and a checkpoint give them). Throws where a rank's box is narrower than halo().
+  void distribute(const Decomposition& decomposition);
+  // Every rank holds every particle again (a restart): keeps those this rank owns.
+  void keep_owned();
+  const Decomposition& decomposition() const { return decomposition_; }
+  // How far from its box a rank needs the other ranks' particles: twice the largest bounding
+  // radius plus the skin.
+  double halo() const;
+  std::size_t ghosts() const { return exchange_ ? exchange_->ghosts() : 0; }
+  // Seconds spent in messages between ranks (ghosts, migration and the rebuild vote).
+  double communication_seconds() const;
+
   // Call once after adding particles: converts the initial angular velocities to what the
   // rotation scheme stores.
   void initialise();
   void step();
 
-  Energies energies() const;
-  // The particle with the largest kinetic energy (where an instability shows first).
-  std::size_t most_energetic_particle() const;
+  Energies energies() const;  // collective
+  // The particle with the largest kinetic energy over all ranks (where an instability shows
+  // first). Collective.
+  struct Located {
+    std::int64_t id = -1;
+    Vec3 position = Vec3::Zero();
+  };
+  Located most_energetic_particle() const;
   // False where something does work on the particles: moving walls, external forces, gravity
   // along a periodic direction.
   bool conserves_energy() const;
@@ -58,14 +82,14 @@ class DemSystem {
     double time = 0;
     long steps = 0;
     std::vector<Vec3> wall_points;
-    std::vector<ContactHistory> wall_history;
+    std::vector<KeyedWallHistory> wall_history;
     std::vector<NeighbourList::KeyedHistory> pair_history;
   };
   State checkpoint();
   void restore(const State& state);
   double time() const { return time_; }
   long step_count() const { return steps_; }
-  long contacts() const { return contacts_; }
+  long contacts() const { return contact_halves_ / 2; }  // touching this rank's particles
   const std::vector<ParticleType>& types() const { return types_; }
   const std::vector<Wall>& walls() const { return walls_; }
   std::vector<Wall>& walls() { return walls_; }
@@ -86,6 +110,10 @@ class DemSystem {
  private:
   void refresh_particles();
   void sort_particles();
+  void rebuild();
+  std::vector<KeyedWallHistory> keyed_wall_histories() const;
+  void apply_wall_histories(const std::vector<KeyedWallHistory>& histories);
+  bool any_rank(bool flag);
   void compute_forces();
   void integrate();
   struct Tally {  // summed in registers over the contact loop
@@ -113,6 +141,12 @@ class DemSystem {
   NormalModelPtr normal_;
   RotationIntegratorPtr rotation_;
   DemSettings settings_;
+  Decomposition decomposition_;
+  std::unique_ptr<ParticleExchange> exchange_;  // none on one rank
+  bool ghosts_current_ = false;  // the ghosts of the last rebuild are still the ones to update
+  double vote_seconds_ = 0;      // in the rebuild vote
+  std::size_t local_subs_ = 0;   // sub-spheres of this rank's particles (the ghosts' follow)
+  std::vector<KeyedWallHistory> restored_wall_history_;
   SubSpheres subs_;
   NeighbourList neighbours_;
   std::vector<ContactHistory> wall_history_;  // [sub-sphere * walls + wall]
@@ -133,7 +167,7 @@ class DemSystem {
   double elastic_ = 0;
   double time_ = 0;
   long steps_ = 0;
-  long contacts_ = 0;
+  long contact_halves_ = 0;  // a contact with a ghost is half this rank's
 };
 
 }  // namespace shapeflow::dem

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "core/io/hdf5_file.hpp"
+#include "core/math.hpp"
 #include "tests/cli/run_command.hpp"
 #include "tests/core/shapes/mesh_fixtures.hpp"
 
@@ -70,6 +73,84 @@ TEST_F(DemCommand, RestartContinuesBitForBit) {
     for (std::size_t i = 0; i < a.values.size(); ++i)
       ASSERT_EQ(a.values[i], b.values[i]) << name << " [" << i << "]";  // exactly equal
   }
+}
+
+// Positions by particle id from a checkpoint written on any number of ranks.
+std::map<long, Vec3> positions_by_id(const std::filesystem::path& checkpoint) {
+  const auto id = read_hdf5_dataset(checkpoint, "/particles/id").values;
+  const auto x = read_hdf5_dataset(checkpoint, "/particles/position").values;
+  std::map<long, Vec3> out;
+  for (std::size_t i = 0; i < id.size(); ++i)
+    out[long(id[i])] = Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+  return out;
+}
+
+// Issue 6: a checkpoint written on 2 ranks continues on 2 ranks bit for bit, and on 1 and on 4
+// ranks to rounding (the sums over contacts may go in another order there). The pouring bed is
+// chaotic: rounding differences grow fast (measured from this restart: none at 10 ms, 1e-15 m at
+// 20 ms, 1.5e-12 m at 30 ms, 4e-5 m at 50 ms), so the runs are compared 20 ms on.
+TEST_F(DemCommand, RestartOnAnotherNumberOfRanks) {
+  const std::string c = write_case(bed);
+  const auto whole = dir / "whole", first = dir / "first";
+  auto r = test::run_on(
+      2, "dem " + c + " --set dem.end_time=0.07 --set output.checkpoint_interval=0.05 -o " +
+             whole.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = test::run_on(2, "dem " + c + " --set dem.end_time=0.05 -o " + first.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto reference = positions_by_id(whole / "checkpoint.h5");
+  ASSERT_EQ(reference.size(), 150u);
+  for (int ranks : {2, 1, 4}) {
+    const auto second = dir / ("second_" + std::to_string(ranks));
+    r = test::run_on(ranks, "dem " + c + " --set dem.end_time=0.07 --restart " +
+                                (first / "checkpoint.h5").string() + " -o " + second.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto continued = positions_by_id(second / "checkpoint.h5");
+    ASSERT_EQ(continued.size(), reference.size()) << ranks << " ranks";
+    double worst = 0;
+    for (const auto& [id, x] : reference) worst = std::max(worst, (continued.at(id) - x).norm());
+    if (ranks == 2)
+      EXPECT_EQ(worst, 0.0) << "restarted on the same ranks";
+    else  // 1e-10 m: a 20-millionth of a particle's radius
+      EXPECT_LT(worst, 1e-10) << "restarted on " << ranks << " ranks";
+    std::printf("restart on %d ranks: largest position difference %.3g m\n", ranks, worst);
+  }
+}
+
+// One snapshot file holds every rank's particles, each once, and the summary reports the load
+// balance of the ranks.
+TEST_F(DemCommand, DistributedRunWritesOneFileAndItsLoadBalance) {
+  const auto out = dir / "out";
+  const auto r =
+      test::run_on(2, "dem " + write_case(bed) + " --set dem.end_time=0.02 -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("load balance over 2 ranks"), std::string::npos) << r.output;
+  const auto id = read_hdf5_dataset(out / "particles_000001.h5", "/id").values;
+  std::set<double> unique(id.begin(), id.end());
+  EXPECT_EQ(id.size(), 150u);
+  EXPECT_EQ(unique.size(), 150u);
+  std::ifstream xmf(out / "particles_000001.xmf");
+  const std::string text((std::istreambuf_iterator<char>(xmf)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Dimensions=\"150"), std::string::npos) << text;
+  std::ifstream in(out / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_EQ(summary["particles"], 150);
+  const auto& balance = summary["load_balance"];
+  EXPECT_EQ(balance["ranks"], 2);
+  EXPECT_EQ(balance["particles"][0].get<double>() + balance["particles"][1].get<double>(), 150.0);
+  EXPECT_GE(balance["particle_imbalance"].get<double>(), 1.0);
+}
+
+// On several ranks an instability found on one rank must stop them all (not leave the others
+// waiting in a message), with the step, the particle and the cause.
+TEST_F(DemCommand, AnUnstableDistributedRunStopsEveryRank) {
+  const auto r = test::run_on(
+      2, "dem " + write_case(bed) + " --set dem.time_step=2e-4 --set dem.force_time_step=true -o " +
+             (dir / "out").string());
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("shapeflow: error on rank"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(": step "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("particle"), std::string::npos) << r.output;
 }
 
 TEST_F(DemCommand, RefusesATimeStepThatDoesNotResolveContacts) {
