@@ -47,6 +47,8 @@ bench: build
 	$(BUILD)/bin/bench_shapes --benchmark_counters_tabular=true
 	$(BUILD)/bin/bench_correlations --benchmark_counters_tabular=true
 	bash bench/dem_vs_liggghts.sh $(BUILD)
+	bash bench/dem_scaling.sh $(BUILD)
+	$(PYTHON) bench/dem_scaling_model.py $(BUILD)
 	$(BUILD)/bin/bench_flow channel 20
 	OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 $(BUILD)/bin/bench_flow channel 20
 	OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 $(BUILD)/bin/bench_flow sphere 20

@@ -47,16 +47,20 @@ double bytes_per_particle(const dem::DemSystem& s) {
 // load balance of a distributed run. Collective.
 Json load_balance(const dem::DemSystem& s, double stepping) {
   const int size = Runtime::size();
-  const double mine[4] = {double(s.particles.size()), double(s.ghosts()), stepping,
-                          s.communication_seconds()};
-  std::vector<double> all(4 * std::size_t(size));
-  MPI_Allgather(mine, 4, MPI_DOUBLE, all.data(), 4, MPI_DOUBLE, MPI_COMM_WORLD);
-  std::vector<double> particles, ghosts, step_time, communication;
+  constexpr int fields = 6;
+  const double mine[fields] = {double(s.particles.size()), double(s.ghosts()), stepping,
+                               s.communication_seconds(), double(s.messages_sent()),
+                               double(s.bytes_sent())};
+  std::vector<double> all(fields * std::size_t(size));
+  MPI_Allgather(mine, fields, MPI_DOUBLE, all.data(), fields, MPI_DOUBLE, MPI_COMM_WORLD);
+  std::vector<double> particles, ghosts, step_time, communication, messages, bytes;
   for (int r = 0; r < size; ++r) {
-    particles.push_back(all[4 * r]);
-    ghosts.push_back(all[4 * r + 1]);
-    step_time.push_back(all[4 * r + 2]);
-    communication.push_back(all[4 * r + 3]);
+    particles.push_back(all[fields * r]);
+    ghosts.push_back(all[fields * r + 1]);
+    step_time.push_back(all[fields * r + 2]);
+    communication.push_back(all[fields * r + 3]);
+    messages.push_back(all[fields * r + 4]);
+    bytes.push_back(all[fields * r + 5]);
   }
   auto mean = [](const std::vector<double>& v) {
     double sum = 0;
@@ -72,6 +76,8 @@ Json load_balance(const dem::DemSystem& s, double stepping) {
   j["ghosts"] = ghosts;
   j["step_time"] = step_time;
   j["communication_time"] = communication;
+  j["messages_sent"] = messages;
+  j["bytes_sent"] = bytes;
   j["particle_imbalance"] = mean(particles) > 0 ? largest(particles) / mean(particles) : 1.0;
   j["time_imbalance"] = mean(step_time) > 0 ? largest(step_time) / mean(step_time) : 1.0;
   j["communication_share"] = mean(step_time) > 0 ? mean(communication) / mean(step_time) : 0.0;

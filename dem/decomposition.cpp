@@ -41,6 +41,31 @@ Decomposition::Decomposition(MPI_Comm comm, const Domain& domain,
   coords_ = {rank_ % dims_[0], (rank_ / dims_[0]) % dims_[1], rank_ / (dims_[0] * dims_[1])};
 }
 
+Decomposition Decomposition::from_dmda(MPI_Comm comm, DM da, const Domain& domain,
+                                       const std::array<std::vector<double>, 3>& faces) {
+  PetscInt cells[3], m, n, p;
+  PETSC_CHECK(DMDAGetInfo(da, nullptr, &cells[0], &cells[1], &cells[2], &m, &n, &p, nullptr,
+                          nullptr, nullptr, nullptr, nullptr, nullptr));
+  const PetscInt *lx, *ly, *lz;
+  PETSC_CHECK(DMDAGetOwnershipRanges(da, &lx, &ly, &lz));
+  const PetscInt counts[3] = {m, n, p};
+  const PetscInt* ranges[3] = {lx, ly, lz};
+  std::array<std::vector<double>, 3> cuts;
+  for (int k = 0; k < 3; ++k) {
+    if (faces[k].size() != std::size_t(cells[k]) + 1)
+      throw Error(
+          fmt::format("domain decomposition: {} face coordinates along axis {} for {} cells",
+                      faces[k].size(), k, cells[k]));
+    PetscInt first = 0;
+    cuts[k].push_back(faces[k].front());
+    for (PetscInt r = 0; r < counts[k]; ++r) {
+      first += ranges[k][r];
+      cuts[k].push_back(faces[k][std::size_t(first)]);
+    }
+  }
+  return Decomposition(comm, domain, cuts);
+}
+
 Decomposition Decomposition::from_petsc(MPI_Comm comm, const Domain& domain,
                                         const std::array<int, 3>& cells,
                                         const std::array<int, 3>& layout) {
@@ -51,24 +76,13 @@ Decomposition Decomposition::from_petsc(MPI_Comm comm, const Domain& domain,
                            ranks(2), 1, 0, nullptr, nullptr, nullptr, &da));
   PetscDmHandle handle(da);
   PETSC_CHECK(DMSetUp(da));
-  PetscInt m, n, p;
-  PETSC_CHECK(DMDAGetInfo(da, nullptr, nullptr, nullptr, nullptr, &m, &n, &p, nullptr, nullptr,
-                          nullptr, nullptr, nullptr, nullptr));
-  const PetscInt *lx, *ly, *lz;
-  PETSC_CHECK(DMDAGetOwnershipRanges(da, &lx, &ly, &lz));
-  const PetscInt counts[3] = {m, n, p};
-  const PetscInt* ranges[3] = {lx, ly, lz};
-  std::array<std::vector<double>, 3> cuts;
+  std::array<std::vector<double>, 3> faces;
   for (int k = 0; k < 3; ++k) {
     const double h = domain.length()(k) / cells[k];
-    long first = 0;
-    cuts[k].push_back(domain.lower(k));
-    for (PetscInt r = 0; r < counts[k]; ++r) {
-      first += ranges[k][r];
-      cuts[k].push_back(r + 1 == counts[k] ? domain.upper(k) : domain.lower(k) + first * h);
-    }
+    for (int i = 0; i <= cells[k]; ++i)
+      faces[k].push_back(i == cells[k] ? domain.upper(k) : domain.lower(k) + i * h);
   }
-  return Decomposition(comm, domain, cuts);
+  return from_dmda(comm, da, domain, faces);
 }
 
 Decomposition Decomposition::with_min_width(MPI_Comm comm, const Domain& domain, double min_width,

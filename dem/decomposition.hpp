@@ -5,6 +5,7 @@
 // x fastest, as PETSc's DMDA numbers them, so that the cuts of a DMDA's ownership ranges make
 // each rank own the particles inside its own part of the fluid grid.
 #include <mpi.h>
+#include <petscdm.h>
 
 #include <array>
 #include <vector>
@@ -22,6 +23,11 @@ class Decomposition {
   // P_x P_y P_z the size of comm.
   Decomposition(MPI_Comm comm, const Domain& domain, std::array<std::vector<double>, 3> cuts);
   // PETSc's partition (DMDA, PETSC_DECIDE) of a grid of `cells` uniform cells over comm's ranks.
+  // The partition of a distributed grid: `faces[k]` are the M_k + 1 cell-face coordinates of the
+  // DMDA's axis k (uniform or stretched), so that each rank owns the particles in its own cells.
+  // `comm` is the one the DMDA was made on (PETSc's own copy of it ends with the DMDA).
+  static Decomposition from_dmda(MPI_Comm comm, DM da, const Domain& domain,
+                                 const std::array<std::vector<double>, 3>& faces);
   // `layout`: ranks along each axis, 0 where PETSc decides.
   static Decomposition from_petsc(MPI_Comm comm, const Domain& domain,
                                   const std::array<int, 3>& cells,

@@ -72,18 +72,25 @@ int or_null(int rank) {
 
 }  // namespace
 
+// `expected`: the count to receive when known (the ghosts of each step), else -1 and the counts
+// go first.
 template <class T>
-std::vector<T> ParticleExchange::sendrecv(const std::vector<T>& out, int to, int from, int tag) {
+std::vector<T> ParticleExchange::sendrecv(const std::vector<T>& out, int to, int from, int tag,
+                                          long expected) {
   const auto start = std::chrono::steady_clock::now();
-  long count_out = long(out.size()), count_in = 0;
-  MPI_Sendrecv(&count_out, 1, MPI_LONG, to, tag, &count_in, 1, MPI_LONG, from, tag, d_.comm(),
-               MPI_STATUS_IGNORE);
+  long count_in = expected;
+  if (expected < 0) {
+    long count_out = long(out.size());
+    MPI_Sendrecv(&count_out, 1, MPI_LONG, to, tag, &count_in, 1, MPI_LONG, from, tag, d_.comm(),
+                 MPI_STATUS_IGNORE);
+    if (to != MPI_PROC_NULL) ++messages_;
+  }
   std::vector<T> in(std::size_t(from == MPI_PROC_NULL ? 0 : count_in));
   MPI_Sendrecv(out.data(), int(out.size() * sizeof(T)), MPI_BYTE, to, tag + 1, in.data(),
                int(in.size() * sizeof(T)), MPI_BYTE, from, tag + 1, d_.comm(), MPI_STATUS_IGNORE);
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (to != MPI_PROC_NULL) {
-    messages_ += 2;
+    ++messages_;
     bytes_ += long(out.size() * sizeof(T));
   }
   return in;
@@ -205,7 +212,7 @@ void ParticleExchange::append_ghosts(Particles& p) {
       put(o.w, p.omega_body[std::size_t(i)]);
       out.push_back(o);
     }
-    const auto in = sendrecv(out, s.to, s.from, s.tag);
+    const auto in = sendrecv(out, s.to, s.from, s.tag, s.receive);
     for (const auto& o : in) {
       p.position[next] = get(o.x);
       p.velocity[next] = get(o.v);

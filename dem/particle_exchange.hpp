@@ -57,7 +57,7 @@ class ParticleExchange {
     int receive = 0;
   };
   template <class T>
-  std::vector<T> sendrecv(const std::vector<T>& out, int to, int from, int tag);
+  std::vector<T> sendrecv(const std::vector<T>& out, int to, int from, int tag, long expected = -1);
 
   Decomposition d_;
   std::vector<std::int64_t> ghost_id_;  // of the last build, in the order they are appended

@@ -56,6 +56,9 @@ class DemSystem {
   // radius plus the skin.
   double halo() const;
   std::size_t ghosts() const { return exchange_ ? exchange_->ghosts() : 0; }
+  // Point-to-point messages this rank sent, and their bytes, since the start.
+  long messages_sent() const { return exchange_ ? exchange_->messages() : 0; }
+  long bytes_sent() const { return exchange_ ? exchange_->bytes() : 0; }
   // Seconds spent in messages between ranks (ghosts, migration and the rebuild vote).
   double communication_seconds() const;
 

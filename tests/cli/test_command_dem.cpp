@@ -219,19 +219,15 @@ TEST_F(DemCommand, RefusesAnUnknownMaterialAndABadPoissonRatio) {
 // and the close limits, 0.55 to 0.64 (Scott & Kilgour 1969; Silbert 2010, Soft Matter 6:2918);
 // issue 3 asks for 0.58 to 0.64. Measured in the core of the bed, two diameters from the walls,
 // the floor and the free surface, by sampling.
-TEST_F(DemCommand, SettledBedReachesRandomPacking) {
-  const auto out = dir / "bed";
-  const auto r = test::run("dem " + write_case(bed) +
-                           " --set types.beads.count=700 --set types.rods.count=0"
-                           " --set domain.upper=[0.032,0.032,0.1] --set dem.end_time=0.45 -o " +
-                           out.string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto x = read_hdf5_dataset(out / "checkpoint.h5", "/particles/position").values;
+// The packing fraction in the core of a settled bed (two diameters from the walls and the top),
+// sampled on a 60^3 grid of points, from its checkpoint.
+double core_packing_fraction(const std::filesystem::path& checkpoint, double width) {
+  const auto x = read_hdf5_dataset(checkpoint, "/particles/position").values;
   const double radius = 2e-3, d = 2 * radius;
   double top = 0;
   for (std::size_t i = 2; i < x.size(); i += 3) top = std::max(top, x[i]);
-  const Vec3 lo(2 * d, 2 * d, 2 * d), hi(0.032 - 2 * d, 0.032 - 2 * d, top - 2 * d);
-  ASSERT_GT(hi.z() - lo.z(), 2 * d) << "bed too shallow";
+  const Vec3 lo(2 * d, 2 * d, 2 * d), hi(width - 2 * d, width - 2 * d, top - 2 * d);
+  if (hi.z() - lo.z() < 2 * d) return 0;  // too shallow
   long inside = 0, total = 0;
   const int n = 60;
   for (int i = 0; i < n; ++i)
@@ -244,10 +240,41 @@ TEST_F(DemCommand, SettledBedReachesRandomPacking) {
             break;
           }
       }
-  const double fraction = double(inside) / total;
+  return double(inside) / total;
+}
+
+const std::string settled_bed_options =
+    " --set types.beads.count=700 --set types.rods.count=0 --set domain.upper=[0.032,0.032,0.1]"
+    " --set dem.end_time=0.45";
+
+TEST_F(DemCommand, SettledBedReachesRandomPacking) {
+  const auto out = dir / "bed";
+  const auto r = test::run("dem " + write_case(bed) + settled_bed_options + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const double fraction = core_packing_fraction(out / "checkpoint.h5", 0.032);
   std::printf("packing fraction %.3f in the core of the bed\n", fraction);
   EXPECT_GT(fraction, 0.58);
   EXPECT_LT(fraction, 0.64);
+}
+
+// Issue 6: over a long run the trajectories on different rank counts part (rounding grows in a
+// chaotic pour) but the statistics agree: the same bed poured on 2 and 4 ranks settles to the
+// packing it reaches on one, within 0.01 (one rank gives 0.623).
+TEST_F(DemCommand, SettledBedHasTheSamePackingOnTwoAndFourRanks) {
+  const std::string c = write_case(bed);
+  const auto one = dir / "one";
+  auto r = test::run("dem " + c + settled_bed_options + " -o " + one.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const double serial = core_packing_fraction(one / "checkpoint.h5", 0.032);
+  for (const auto& [ranks, layout] : {std::pair{2, "[2,1,1]"}, std::pair{4, "[2,2,1]"}}) {
+    const auto out = dir / ("ranks" + std::to_string(ranks));
+    r = test::run_on(ranks, "dem " + c + settled_bed_options + " --set 'dem.processors=" + layout +
+                                "' -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const double fraction = core_packing_fraction(out / "checkpoint.h5", 0.032);
+    std::printf("packing fraction on %d ranks %.4f (one rank %.4f)\n", ranks, fraction, serial);
+    EXPECT_NEAR(fraction, serial, 0.01) << ranks << " ranks";
+  }
 }
 
 }  // namespace

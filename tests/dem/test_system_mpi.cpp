@@ -5,6 +5,7 @@
 // all exercised. Issue 6: the same trajectories on 1, 2 and 4 ranks to rounding.
 #include <gtest/gtest.h>
 #include <mpi.h>
+#include <petscdmda.h>
 
 #include <cmath>
 #include <map>
@@ -191,6 +192,39 @@ TEST(Decomposition, SlabsAlongXFindOwnersNeighboursAndPeriodicImages) {
   EXPECT_DOUBLE_EQ(search.lower.x(), d.lower(0) - 0.1);
   EXPECT_FALSE(search.periodic[0]);
   EXPECT_DOUBLE_EQ(search.upper.y(), 1.0);
+}
+
+// In a coupled run the particles follow the fluid grid: each rank owns the particles in its own
+// cells of a DMDA, here with a stretched axis.
+TEST(Decomposition, FollowsTheCellsOfADistributedGrid) {
+  const Domain domain{Vec3(0, 0, 0), Vec3(1, 2, 3), {false, false, false}};
+  const PetscInt cells[3] = {12, 10, 8};
+  DM da;
+  ASSERT_EQ(DMDACreate3d(MPI_COMM_WORLD, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE,
+                         DMDA_STENCIL_STAR, cells[0], cells[1], cells[2], PETSC_DECIDE,
+                         PETSC_DECIDE, PETSC_DECIDE, 1, 1, nullptr, nullptr, nullptr, &da),
+            0);
+  ASSERT_EQ(DMSetUp(da), 0);
+  std::array<std::vector<double>, 3> faces;
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i <= cells[k]; ++i) {
+      const double s = double(i) / cells[k];
+      faces[k].push_back(domain.length()(k) * (k == 1 ? s * s : s));  // y stretched
+    }
+  const Decomposition d = Decomposition::from_dmda(MPI_COMM_WORLD, da, domain, faces);
+  PetscInt start[3], width[3];
+  ASSERT_EQ(DMDAGetCorners(da, &start[0], &start[1], &start[2], &width[0], &width[1], &width[2]),
+            0);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_DOUBLE_EQ(d.lower(k), faces[k][std::size_t(start[k])]) << k;
+    EXPECT_DOUBLE_EQ(d.upper(k), faces[k][std::size_t(start[k] + width[k])]) << k;
+  }
+  // A point at the centre of each of this rank's corner cells is this rank's.
+  const Vec3 centre(0.5 * (faces[0][std::size_t(start[0])] + faces[0][std::size_t(start[0]) + 1]),
+                    0.5 * (faces[1][std::size_t(start[1])] + faces[1][std::size_t(start[1]) + 1]),
+                    0.5 * (faces[2][std::size_t(start[2])] + faces[2][std::size_t(start[2]) + 1]));
+  EXPECT_TRUE(d.owns(centre));
+  DMDestroy(&da);
 }
 
 TEST(Decomposition, RefusesCutsThatDoNotTileTheBoxAndTooManyRanks) {
