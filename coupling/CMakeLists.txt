@@ -1,0 +1,8 @@
+# coupling: Euler-Lagrange interpolation and spreading, hydrodynamic forces and torques from the
+# correlations, the coupled time loop. Depends on flow, dem, correlations and core.
+add_library(shapeflow_coupling
+  interpolation/interpolation.cpp
+  interpolation/trilinear.cpp
+  interpolation/triquadratic.cpp
+)
+target_link_libraries(shapeflow_coupling PUBLIC shapeflow_flow shapeflow_dem shapeflow_correlations)
