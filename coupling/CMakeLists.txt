@@ -1,8 +1,10 @@
 # coupling: Euler-Lagrange interpolation and spreading, hydrodynamic forces and torques from the
-# correlations, the coupled time loop. Depends on flow, dem, correlations and core.
+# correlations, the coupled time loop. Depends on flow, ibm (the flow frame of the coefficients),
+# dem, correlations and core.
 add_library(shapeflow_coupling
   interpolation/interpolation.cpp
   interpolation/trilinear.cpp
   interpolation/triquadratic.cpp
+  forces/correlation_loads.cpp
 )
-target_link_libraries(shapeflow_coupling PUBLIC shapeflow_flow shapeflow_dem shapeflow_correlations)
+target_link_libraries(shapeflow_coupling PUBLIC shapeflow_ibm shapeflow_dem shapeflow_correlations)
