@@ -1,6 +1,8 @@
 #include "dem/neighbour_list.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <unordered_map>
 
 namespace shapeflow::dem {
@@ -54,7 +56,16 @@ void NeighbourList::rebuild(const SubSpheres& s, std::size_t local) {
   const double reach = 2 * largest + skin_;
   const Vec3 length = domain_.length();
   Eigen::Vector3i cells;
-  for (int k = 0; k < 3; ++k) cells(k) = std::max(1, int(length(k) / reach));
+  // Cells no smaller than the reach; in a box large against its particles (fine particles in a
+  // channel), at most about eight per sub-sphere, so that the cell table stays within the memory
+  // of the list (a dense bed needs fewer: its cells are unchanged).
+  std::array<double, 3> wanted;
+  double wanted_total = 1;
+  for (int k = 0; k < 3; ++k)
+    wanted_total *= (wanted[k] = std::max(1.0, std::floor(length(k) / reach)));
+  const double shrink =
+      std::cbrt(std::max(1.0, wanted_total / std::max(64.0, 8.0 * double(s.size()))));
+  for (int k = 0; k < 3; ++k) cells(k) = std::max(1, int(wanted[k] / shrink));
   auto cell_of = [&](const Vec3& x) {
     Eigen::Vector3i c;
     for (int k = 0; k < 3; ++k) {

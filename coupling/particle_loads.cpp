@@ -1,0 +1,27 @@
+#include "coupling/particle_loads.hpp"
+
+#include "core/error.hpp"
+
+namespace shapeflow::coupling {
+
+void set_hydrodynamic_loads(dem::DemSystem& system,
+                            const std::vector<const HydrodynamicModel*>& models,
+                            const FluidSampler& fluid, correlations::RangeCounters& counters) {
+  dem::Particles& p = system.particles;
+  if (models.size() != system.types().size())
+    throw Error("hydrodynamic loads: one model per particle type is needed");
+  if (!p.has_external_loads()) p.enable_external_loads();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const HydrodynamicModel* model = models[std::size_t(p.type[i])];
+    if (!model) {
+      p.external_force[i] = p.external_torque[i] = Vec3::Zero();
+      continue;
+    }
+    const ParticleMotion motion{p.velocity[i], system.omega_world(i), p.orientation[i]};
+    const HydrodynamicLoads loads = model->loads(fluid(p.position[i]), motion, counters);
+    p.external_force[i] = loads.force();
+    p.external_torque[i] = loads.torque();
+  }
+}
+
+}  // namespace shapeflow::coupling

@@ -1,0 +1,21 @@
+#pragma once
+// One-way coupling's particle side: each particle's hydrodynamic force and torque, from the model
+// of its type and the undisturbed fluid at its centre, put into the DEM's external loads for the
+// next step. The fluid comes from a function of position: an interpolated grid field in the
+// coupled solver, an analytic field in the tests and for prescribed flows.
+#include <functional>
+#include <vector>
+
+#include "coupling/forces/hydrodynamic_model.hpp"
+#include "dem/system.hpp"
+
+namespace shapeflow::coupling {
+
+using FluidSampler = std::function<FluidAtParticle(const Vec3& position)>;
+
+// `models[t]` for particle type t (nullptr: no fluid loads on that type).
+void set_hydrodynamic_loads(dem::DemSystem& system,
+                            const std::vector<const HydrodynamicModel*>& models,
+                            const FluidSampler& fluid, correlations::RangeCounters& counters);
+
+}  // namespace shapeflow::coupling
