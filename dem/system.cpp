@@ -172,7 +172,7 @@ void DemSystem::apply(int p, const Vec3& force, const Vec3& arm) {
 
 // Sub-spheres a (of particle i) and b (of particle j), with the normal law compiled in. With
 // spheres only, sub-sphere and particle indices coincide and the arms are along the normal.
-template <class Law, bool SpheresOnly>
+template <class Law, bool SpheresOnly, bool WithGhosts>
 void DemSystem::contact(const Law& law, NeighbourPair& pair, Tally& tally) {
   const int a = pair.a, b = pair.b;
   ContactHistory& history = pair.history;
@@ -231,7 +231,8 @@ void DemSystem::contact(const Law& law, NeighbourPair& pair, Tally& tally) {
     particles.torque[j] -= arm_j.cross(f);
   }
   // A contact with a ghost is also computed on the ghost's rank: each rank counts half of it.
-  const int share = 2 - int(std::size_t(b) >= local_subs_ || std::size_t(a) >= local_subs_);
+  const int share =
+      WithGhosts ? 2 - int(std::size_t(b) >= local_subs_ || std::size_t(a) >= local_subs_) : 2;
   tally.elastic += 0.2 * share * fn * overlap;
   tally.contacts += share;
 }
@@ -386,10 +387,19 @@ void DemSystem::compute_forces() {
   Tally tally;
   with_normal_law(*normal_, [&](const auto& law) {
     using Law = std::decay_t<decltype(law)>;
-    if (omega_ == particles.omega_body.data())  // spheres only
-      for (auto& pair : neighbours_.pairs()) contact<Law, true>(law, pair, tally);
+    const bool spheres_only = omega_ == particles.omega_body.data();
+    auto all_pairs = [&](auto spheres, auto ghosts) {
+      for (auto& pair : neighbours_.pairs())
+        contact<Law, decltype(spheres)::value, decltype(ghosts)::value>(law, pair, tally);
+    };
+    if (spheres_only && exchange_)
+      all_pairs(std::true_type{}, std::true_type{});
+    else if (spheres_only)
+      all_pairs(std::true_type{}, std::false_type{});
+    else if (exchange_)
+      all_pairs(std::false_type{}, std::true_type{});
     else
-      for (auto& pair : neighbours_.pairs()) contact<Law, false>(law, pair, tally);
+      all_pairs(std::false_type{}, std::false_type{});
     wall_contacts(law, tally);
   });
   elastic_ = tally.elastic;

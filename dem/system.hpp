@@ -123,7 +123,7 @@ class DemSystem {
     double elastic = 0;
     long contacts = 0;
   };
-  template <class Law, bool SpheresOnly>
+  template <class Law, bool SpheresOnly, bool WithGhosts>
   void contact(const Law& law, NeighbourPair& pair, Tally& tally);
   [[noreturn]] void overlap_too_large(int a, int b, double overlap) const;
   bool walls_moved() const;
