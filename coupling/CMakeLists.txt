@@ -6,6 +6,7 @@ add_library(shapeflow_coupling
   interpolation/trilinear.cpp
   interpolation/triquadratic.cpp
   forces/correlation_loads.cpp
+  forces/jeffery_loads.cpp
   particle_loads.cpp
 )
 target_link_libraries(shapeflow_coupling PUBLIC shapeflow_ibm shapeflow_dem shapeflow_correlations)
