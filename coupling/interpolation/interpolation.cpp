@@ -11,11 +11,40 @@
 
 namespace shapeflow::coupling {
 
+namespace {
+double sum_over(const Stencil& s, const flow::LocalField& field) {
+  double sum = 0;
+  s.for_each([&](int i, int j, int k, double w) { sum += w * field(i, j, k); });
+  return sum;
+}
+}  // namespace
+
+Stencil Interpolation::stencil(const flow::StaggeredGrid& grid, int c, const Vec3& point) const {
+  return gradient_stencil(grid, c, point, -1);
+}
+
+Stencil Interpolation::gradient_stencil(const flow::StaggeredGrid& grid, int c, const Vec3& point,
+                                        int direction) const {
+  const Vec3 x = wrap_into_grid(grid, point);
+  Stencil s;
+  for (int d = 0; d < 3; ++d) {
+    const AxisWeights w = axis_weights(grid, c, d, x(d));
+    s.first[d] = w.first;
+    s.count[d] = w.count;
+    s.weight[d] = d == direction ? w.derivative : w.value;
+  }
+  return s;
+}
+
 double Interpolation::value(const flow::StaggeredGrid& grid, int c, const flow::LocalField& field,
                             const Vec3& x) const {
-  double sum = 0;
-  stencil(grid, c, x).for_each([&](int i, int j, int k, double w) { sum += w * field(i, j, k); });
-  return sum;
+  return sum_over(stencil(grid, c, x), field);
+}
+
+double Interpolation::derivative(const flow::StaggeredGrid& grid, int c,
+                                 const flow::LocalField& field, const Vec3& x,
+                                 int direction) const {
+  return sum_over(gradient_stencil(grid, c, x, direction), field);
 }
 
 InterpolationPtr make_interpolation(const std::string& name) {

@@ -29,15 +29,33 @@ struct Stencil {
   }
 };
 
+// Along one direction: the first node, the number of nodes, their weights for the value and for
+// the derivative along that direction.
+struct AxisWeights {
+  int first = 0, count = 0;
+  std::array<double, 3> value{}, derivative{};
+};
+
 class Interpolation {
  public:
   virtual ~Interpolation() = default;
   virtual std::string name() const = 0;
-  // The stencil of component c (0, 1, 2, or flow::pressure for cell-centred fields) at x, which
-  // must lie in this rank's cells (its stencil then lies in the ghosted range).
-  virtual Stencil stencil(const flow::StaggeredGrid& grid, int c, const Vec3& x) const = 0;
+  // Along d, the weights of component c's nodes (c = 0, 1, 2, or flow::pressure for cell-centred
+  // fields) at coordinate x (inside this rank's cells, brought into a periodic box).
+  virtual AxisWeights axis_weights(const flow::StaggeredGrid& grid, int c, int d,
+                                   double x) const = 0;
+
+  // The value's stencil at x (which must lie in this rank's cells: its stencil then lies in the
+  // ghosted range), and that of the derivative along `direction` (the scheme's polynomial
+  // differentiated: one order less accurate than the value).
+  Stencil stencil(const flow::StaggeredGrid& grid, int c, const Vec3& x) const;
+  Stencil gradient_stencil(const flow::StaggeredGrid& grid, int c, const Vec3& x,
+                           int direction) const;
   double value(const flow::StaggeredGrid& grid, int c, const flow::LocalField& field,
                const Vec3& x) const;
+  // d(field)/dx_direction at x.
+  double derivative(const flow::StaggeredGrid& grid, int c, const flow::LocalField& field,
+                    const Vec3& x, int direction) const;
 };
 
 using InterpolationPtr = std::unique_ptr<Interpolation>;

@@ -2,19 +2,17 @@
 
 namespace shapeflow::coupling {
 
-Stencil TrilinearInterpolation::stencil(const flow::StaggeredGrid& grid, int c,
-                                        const Vec3& point) const {
-  const Vec3 x = wrap_into_grid(grid, point);
-  Stencil s;
-  for (int d = 0; d < 3; ++d) {
-    const int i = node_below(grid, c, d, x(d));
-    const double lower = grid.node(c, d, i), upper = grid.node(c, d, i + 1);
-    const double t = (x(d) - lower) / (upper - lower);
-    s.first[d] = i;
-    s.count[d] = 2;
-    s.weight[d] = {1 - t, t, 0};
-  }
-  return s;
+AxisWeights TrilinearInterpolation::axis_weights(const flow::StaggeredGrid& grid, int c, int d,
+                                                 double x) const {
+  const int i = node_below(grid, c, d, x);
+  const double lower = grid.node(c, d, i), upper = grid.node(c, d, i + 1);
+  const double h = upper - lower, t = (x - lower) / h;
+  AxisWeights w;
+  w.first = i;
+  w.count = 2;
+  w.value = {1 - t, t, 0};
+  w.derivative = {-1 / h, 1 / h, 0};
+  return w;
 }
 
 }  // namespace shapeflow::coupling

@@ -8,7 +8,7 @@ namespace shapeflow::coupling {
 class TrilinearInterpolation final : public Interpolation {
  public:
   std::string name() const override { return "trilinear"; }
-  Stencil stencil(const flow::StaggeredGrid& grid, int c, const Vec3& x) const override;
+  AxisWeights axis_weights(const flow::StaggeredGrid& grid, int c, int d, double x) const override;
 };
 
 }  // namespace shapeflow::coupling

@@ -139,6 +139,74 @@ TEST(Interpolation, TriquadraticIsThirdOrder) {
   EXPECT_LT(order, 3.4);
 }
 
+// The largest error of the derivatives along every direction, all components.
+double largest_gradient_error(const flow::StaggeredGrid& grid, const Interpolation& scheme,
+                              const Field& f, const std::function<Vec3(const Vec3&)>& gradient,
+                              int points = 300) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  double worst = 0;
+  for (int c : {0, 1, 2, flow::pressure}) {
+    const SampledField field(grid, c, f);
+    for (int n = 0; n < points; ++n) {
+      Vec3 x;
+      for (int d = 0; d < 3; ++d) x(d) = grid.axis(d).lower() + u(random) * grid.axis(d).length();
+      for (int d = 0; d < 3; ++d)
+        worst = std::max(
+            worst, std::abs(scheme.derivative(grid, c, field.local(), x, d) - gradient(x)(d)));
+    }
+  }
+  return worst;
+}
+
+TEST(Interpolation, GradientsAreExactForTheFieldsEachSchemeReproduces) {
+  const auto grid = walled_stretched_grid();
+  const double linear = largest_gradient_error(
+      grid, *make_interpolation("trilinear"),
+      [](const Vec3& x) { return 1.5 - 2 * x.x() + 0.7 * x.y() + 3 * x.z(); },
+      [](const Vec3&) { return Vec3(-2, 0.7, 3); });
+  EXPECT_LT(linear, 1e-11);
+  const double quadratic = largest_gradient_error(
+      grid, *make_interpolation("triquadratic"),
+      [](const Vec3& x) {
+        return x.x() * x.x() * x.y() - 2 * x.y() * x.y() * x.z() + x.z() * x.z();
+      },
+      [](const Vec3& x) {
+        return Vec3(2 * x.x() * x.y(), x.x() * x.x() - 4 * x.y() * x.z(),
+                    -2 * x.y() * x.y() + 2 * x.z());
+      });
+  EXPECT_LT(quadratic, 1e-10);
+}
+
+TEST(Interpolation, GradientsAreFirstAndSecondOrder) {
+  const Field f = [](const Vec3& x) {
+    return std::sin(2 * pi * x.x()) * std::cos(2 * pi * x.y()) * std::sin(2 * pi * x.z() + 0.3);
+  };
+  const auto gradient = [](const Vec3& x) {
+    const double k = 2 * pi, sx = std::sin(k * x.x()), cx = std::cos(k * x.x()),
+                 sy = std::sin(k * x.y()), cy = std::cos(k * x.y()), sz = std::sin(k * x.z() + 0.3),
+                 cz = std::cos(k * x.z() + 0.3);
+    return Vec3(k * cx * cy * sz, -k * sx * sy * sz, k * sx * cy * cz);
+  };
+  for (const auto& [name, expected] :
+       {std::pair{"trilinear", 1.0}, std::pair{"triquadratic", 2.0}}) {
+    double e[2];
+    for (int level = 0; level < 2; ++level) {
+      const int n = 32 << level;
+      const flow::StaggeredGrid grid(
+          MPI_COMM_WORLD,
+          {flow::Axis::uniform(0, 1, n, true), flow::Axis::uniform(0, 1, n, true),
+           flow::Axis::uniform(0, 1, n, true)},
+          flow::Boundaries::all_periodic());
+      e[level] = largest_gradient_error(grid, *make_interpolation(name), f, gradient);
+    }
+    const double order = std::log2(e[0] / e[1]);
+    std::printf("%s gradient: largest error %.3e, %.3e, order %.2f\n", name, e[0], e[1], order);
+    EXPECT_GT(order, expected - 0.15) << name;
+    EXPECT_LT(order, expected + 0.4) << name;
+  }
+}
+
 TEST(Interpolation, UnknownSchemeIsRefused) {
   EXPECT_THROW(make_interpolation("cubic"), InputError);
 }
