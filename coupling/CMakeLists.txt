@@ -8,5 +8,6 @@ add_library(shapeflow_coupling
   forces/correlation_loads.cpp
   forces/jeffery_loads.cpp
   particle_loads.cpp
+  grid_fluid.cpp
 )
 target_link_libraries(shapeflow_coupling PUBLIC shapeflow_ibm shapeflow_dem shapeflow_correlations)

@@ -99,6 +99,10 @@ class NavierStokes {
   // clock at zero so that the first step starts the time scheme afresh (Euler, then AB2). Only the
   // flow's state: a solver's own (the IBM body's) starts from this case.
   void start_from(const std::filesystem::path& file);
+  // The ghosts of component c (or pressure) beyond non-periodic sides in a local copy of its
+  // field: the boundary value of the tangential components, the face value of the normal one,
+  // the inside value of the pressure (as the stencils here, and the coupling's interpolation, use).
+  void fill_boundary_ghosts(int c, class LocalField& field) const;
   // The largest |u_c - exact_c| over the unknowns of all components (for tests).
   double largest_error(const std::function<Vec3(const Vec3&)>& exact) const;
 
@@ -111,7 +115,6 @@ class NavierStokes {
   // Adds to component c's predictor the forcing that changes the velocity by
   // `velocity_increment` over one step.
   void add_forcing(int c, Vec velocity_increment);
-  void fill_boundary_ghosts(int c, class LocalField& field) const;
   void advance_outflow();
   void predict();
   void project();

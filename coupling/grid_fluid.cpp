@@ -1,0 +1,29 @@
+#include "coupling/grid_fluid.hpp"
+
+namespace shapeflow::coupling {
+
+GridFluid::GridFluid(const flow::NavierStokes& flow, const Interpolation& scheme, double density)
+    : grid_(flow.grid()), scheme_(scheme), density_(density) {
+  for (int c = 0; c < 3; ++c)
+    fields_[std::size_t(c)] = std::make_unique<flow::LocalField>(grid_.dm(), flow.velocity(c));
+  fields_[3] = std::make_unique<flow::LocalField>(grid_.dm(), flow.pressure_field());
+  for (int c = 0; c < 3; ++c) flow.fill_boundary_ghosts(c, *fields_[std::size_t(c)]);
+  flow.fill_boundary_ghosts(flow::pressure, *fields_[3]);
+}
+
+FluidAtParticle GridFluid::at(const Vec3& x) const {
+  FluidAtParticle f;
+  for (int c = 0; c < 3; ++c) {
+    const flow::LocalField& u = *fields_[std::size_t(c)];
+    f.velocity(c) = scheme_.value(grid_, c, u, x);
+    for (int d = 0; d < 3; ++d) f.velocity_gradient(c, d) = scheme_.derivative(grid_, c, u, x, d);
+  }
+  const Mat3& g = f.velocity_gradient;
+  f.vorticity = Vec3(g(2, 1) - g(1, 2), g(0, 2) - g(2, 0), g(1, 0) - g(0, 1));
+  for (int d = 0; d < 3; ++d)
+    f.pressure_gradient(d) =
+        density_ * scheme_.derivative(grid_, flow::pressure, *fields_[3], x, d);
+  return f;
+}
+
+}  // namespace shapeflow::coupling

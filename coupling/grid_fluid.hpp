@@ -1,0 +1,29 @@
+#pragma once
+// The undisturbed fluid at particles from the flow solver's fields (the Euler-Lagrange step of
+// the paper's section 5): each velocity component and its derivatives by the chosen scheme on its
+// own nodes, the vorticity from them, and the pressure gradient (the solver's pressure is per unit
+// density: times the fluid density). Holds ghosted copies of the fields, taken at construction
+// (collective): build one per fluid step.
+#include <array>
+#include <memory>
+
+#include "coupling/forces/hydrodynamic_model.hpp"
+#include "coupling/interpolation/interpolation.hpp"
+#include "flow/navier_stokes.hpp"
+
+namespace shapeflow::coupling {
+
+class GridFluid {
+ public:
+  GridFluid(const flow::NavierStokes& flow, const Interpolation& scheme, double density);
+  // At a point of this rank's cells.
+  FluidAtParticle at(const Vec3& x) const;
+
+ private:
+  const flow::StaggeredGrid& grid_;
+  const Interpolation& scheme_;
+  double density_;
+  std::array<std::unique_ptr<flow::LocalField>, 4> fields_;  // u, v, w, p
+};
+
+}  // namespace shapeflow::coupling
