@@ -9,5 +9,6 @@ add_library(shapeflow_coupling
   forces/jeffery_loads.cpp
   particle_loads.cpp
   grid_fluid.cpp
+  momentum_source.cpp
 )
 target_link_libraries(shapeflow_coupling PUBLIC shapeflow_ibm shapeflow_dem shapeflow_correlations)

@@ -1,6 +1,7 @@
 shapeflow_test(test_coupling_unit LABELS unit RANKS 1 LIBRARIES shapeflow_coupling SOURCES
   interpolation/test_interpolation.cpp
-  test_grid_fluid.cpp)
+  test_grid_fluid.cpp
+  test_momentum_source.cpp)
 
 shapeflow_test(test_coupling_forces LABELS unit LIBRARIES shapeflow_coupling SOURCES
   forces/test_correlation_loads.cpp
@@ -9,4 +10,5 @@ shapeflow_test(test_coupling_forces LABELS unit LIBRARIES shapeflow_coupling SOU
 
 # The same fluid sampling on one rank and split over two.
 shapeflow_test(test_coupling_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_coupling SOURCES
-  test_grid_fluid.cpp)
+  test_grid_fluid.cpp
+  test_momentum_source.cpp)
