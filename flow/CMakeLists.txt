@@ -6,6 +6,9 @@ add_library(shapeflow_flow
   staggered_grid.cpp
   laplacian.cpp
   convection.cpp
+  les/subgrid_model.cpp
+  les/smagorinsky.cpp
+  les/subgrid_stress.cpp
   navier_stokes.cpp
   outflow.cpp
   diagnostics.cpp

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/runtime/runtime.hpp"
+#include "flow/les/subgrid_stress.hpp"
 
 #include "flow/convection.hpp"
 #include "flow/field_access.hpp"
@@ -83,6 +84,11 @@ NavierStokes::NavierStokes(const StaggeredGrid& grid, const FlowSettings& settin
   }
   for (auto* v : {&pressure_, &phi_, &work_, &poisson_rhs_})
     PETSC_CHECK(DMCreateGlobalVector(grid_.dm(), v->out()));
+  subgrid_ = make_subgrid_model(settings_.subgrid);
+  if (subgrid_) {
+    PETSC_CHECK(DMCreateGlobalVector(grid_.dm(), eddy_viscosity_.out()));
+    PETSC_CHECK(VecSet(eddy_viscosity_, 0.0));
+  }
   PETSC_CHECK(VecSet(pressure_, 0.0));
   PETSC_CHECK(VecSet(phi_, 0.0));
   const IndexRange& g = grid_.ghosted();
@@ -329,6 +335,25 @@ void NavierStokes::predict() {
   const VelocityView view{&u0, &u1, &u2};
   LocalField p(grid_.dm(), pressure_);
   const bool explicit_viscous = settings_.viscous == FlowSettings::Viscous::explicit_ab2;
+  // LES: the eddy viscosity of u^n, with zero beyond the non-periodic sides (the walls').
+  std::unique_ptr<LocalField> nu_t;
+  if (subgrid_) {
+    subgrid_->eddy_viscosity(grid_, view, settings_.viscosity, eddy_viscosity_);
+    nu_t = std::make_unique<LocalField>(grid_.dm(), eddy_viscosity_);
+    const IndexRange& g = grid_.ghosted();
+    for (int k = g.begin[2]; k < g.end[2]; ++k)
+      for (int j = g.begin[1]; j < g.end[1]; ++j)
+        for (int i = g.begin[0]; i < g.end[0]; ++i) {
+          const int at[3] = {i, j, k};
+          for (int d = 0; d < 3; ++d)
+            if (!grid_.periodic(d) && (at[d] < 0 || at[d] >= grid_.cells(d))) (*nu_t)(i, j, k) = 0;
+        }
+  }
+  // The explicit terms: convection less the sub-grid stress's divergence.
+  auto explicit_terms = [&](int c, const std::array<int, 3>& n) {
+    const double convection = convection_at(grid_, c, n, view);
+    return nu_t ? convection - subgrid_stress_divergence_at(grid_, c, n, view, *nu_t) : convection;
+  };
   for (int c = 0; c < 3; ++c) {
     PETSC_CHECK(MatMult(momentum_[c], velocity_[c], work_));
     OwnedField rhs(grid_.dm(), rhs_[c]), mu(grid_.dm(), work_), known(grid_.dm(), known_[c]),
@@ -347,7 +372,7 @@ void NavierStokes::predict() {
       if (explicit_viscous) {
         // V/dt (u* - u^n) = -(3/2 E^n - 1/2 E^(n-1)) + sources, E = N - nu (L u^n + b), with
         // nu (L u^n + b) = 2 (V/dt u^n - M u^n) + nu b from the assembled M = V/dt - nu/2 L.
-        const double E = convection_at(grid_, c, n, view) -
+        const double E = explicit_terms(c, n) -
                          (2 * (V / dt * un - mu(n[0], n[1], n[2])) + known(n[0], n[1], n[2]));
         const double previous = steps_ == 0 ? E : old(n[0], n[1], n[2]);
         old(n[0], n[1], n[2]) = E;
@@ -356,7 +381,7 @@ void NavierStokes::predict() {
         tilde(n[0], n[1], n[2]) = dt / V * r;
         return;
       }
-      const double N = convection_at(grid_, c, n, view);
+      const double N = explicit_terms(c, n);
       const double previous = steps_ == 0 ? N : old(n[0], n[1], n[2]);
       old(n[0], n[1], n[2]) = N;
       const double r = 2 * V / dt * un - mu(n[0], n[1], n[2]) + known(n[0], n[1], n[2]) -

@@ -17,6 +17,7 @@
 
 #include "core/math.hpp"
 #include "core/runtime/petsc_handles.hpp"
+#include "flow/les/subgrid_model.hpp"
 #include "flow/staggered_grid.hpp"
 
 namespace shapeflow {
@@ -36,6 +37,8 @@ struct FlowSettings {
   // by AB2 with the convective term (no solves; the construction refuses a time step whose
   // viscous number dt nu sum_d 1/h_d^2 exceeds AB2's 1/4, as CaNS does by default).
   enum class Viscous { crank_nicolson, explicit_ab2 } viscous = Viscous::crank_nicolson;
+  // The LES sub-grid model (flow/les/): "none" is DNS. Its stress is explicit, with convection.
+  SubgridSettings subgrid = SubgridSettings{};
 };
 
 struct SolveReport {
@@ -76,6 +79,9 @@ class NavierStokes {
   const SolveReport& poisson_report() const { return poisson_; }
   const std::array<SolveReport, 3>& velocity_reports() const { return velocity_reports_; }
   const StepTimings& timings() const { return timings_; }
+  // The LES model (nullptr in DNS) and the eddy viscosity of the last step's predictor.
+  const SubgridModel* subgrid_model() const { return subgrid_.get(); }
+  Vec eddy_viscosity() const { return eddy_viscosity_; }
 
   // The largest |div u| over the cells, and the kinetic energy 1/2 sum u^2 V (per unit density).
   double largest_divergence() const;
@@ -141,6 +147,8 @@ class NavierStokes {
   std::array<PetscKspHandle, 3> momentum_solver_;
   PetscKspHandle poisson_solver_;
   std::unique_ptr<class FftPoisson> fft_poisson_;  // the direct solver, where it applies
+  std::unique_ptr<SubgridModel> subgrid_;          // none in DNS
+  PetscVecHandle eddy_viscosity_;                  // nu_SGS at the cell centres (LES)
   // The normal velocity on each non-periodic side, over this rank's ghosted range across the
   // side: prescribed, or evolving by the convective outflow condition.
   struct SideValues {

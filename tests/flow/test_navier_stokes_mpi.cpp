@@ -110,6 +110,32 @@ TEST_F(FlowMpiTest, DisturbedChannelIsTheSameOnOneAndTwoRanks) {
   EXPECT_LT(d, 1e-9);
 }
 
+// The LES: the sub-grid stress and the walls' friction velocities (collective) in a disturbed
+// channel.
+TEST_F(FlowMpiTest, LesChannelIsTheSameOnOneAndTwoRanks) {
+  FlowSettings settings{.viscosity = 0.002, .time_step = 0.02, .body_force = Vec3(2e-3, 0, 0)};
+  settings.subgrid.model = "smagorinsky";
+  const double d = largest_difference(
+      [](MPI_Comm comm) {
+        Boundaries b = Boundaries::all_periodic();
+        b.side[1][0] = b.side[1][1] = BoundaryCondition::wall();
+        return StaggeredGrid(
+            comm,
+            {Axis::uniform(0, 2, 12, true), Axis::stretched(0, 1, 0.2, 0.8, 0.1, 1.2),
+             Axis::uniform(0, 1, 8, true)},
+            b);
+      },
+      settings,
+      [](const Vec3& x) {
+        return Vec3(4 * x.y() * (1 - x.y()) + 0.2 * std::sin(pi * x.x()) * std::sin(pi * x.y()),
+                    0.05 * std::sin(pi * x.y()) * std::cos(2 * pi * x.z()),
+                    0.05 * std::sin(pi * x.y()) * std::sin(pi * x.x()));
+      },
+      10);
+  if (Runtime::rank() == 0) std::printf("LES channel, 1 vs 2 ranks: largest difference %.2e\n", d);
+  EXPECT_LT(d, 1e-9);
+}
+
 // An inflow profile and a convective outflow (whose mass correction and boundary update are
 // collective), with the outflow plane on one rank only.
 TEST_F(FlowMpiTest, InflowOutflowChannelIsTheSameOnOneAndTwoRanks) {
