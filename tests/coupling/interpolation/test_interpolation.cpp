@@ -54,10 +54,12 @@ struct SampledField {
   std::unique_ptr<flow::LocalField> local_;
 };
 
-// The largest interpolation error of `f` over `points` random points of the box, all components.
-double largest_error(const flow::StaggeredGrid& grid, const Interpolation& scheme, const Field& f,
-                     int points = 400) {
-  std::mt19937 random(7);
+// The largest of check(c, sampled field, x) over `points` random points of the box and every
+// component c of `f` sampled at its nodes.
+template <class Check>
+double worst_at_random_points(const flow::StaggeredGrid& grid, const Field& f, int points,
+                              unsigned seed, Check&& check) {
+  std::mt19937 random(seed);
   std::uniform_real_distribution<double> u(0, 1);
   double worst = 0;
   for (int c : {0, 1, 2, flow::pressure}) {
@@ -65,10 +67,19 @@ double largest_error(const flow::StaggeredGrid& grid, const Interpolation& schem
     for (int n = 0; n < points; ++n) {
       Vec3 x;
       for (int d = 0; d < 3; ++d) x(d) = grid.axis(d).lower() + u(random) * grid.axis(d).length();
-      worst = std::max(worst, std::abs(scheme.value(grid, c, field.local(), x) - f(x)));
+      worst = std::max(worst, check(c, field.local(), x));
     }
   }
   return worst;
+}
+
+// The largest interpolation error of `f`, all components.
+double largest_error(const flow::StaggeredGrid& grid, const Interpolation& scheme, const Field& f,
+                     int points = 400) {
+  return worst_at_random_points(grid, f, points, 7,
+                                [&](int c, const flow::LocalField& field, const Vec3& x) {
+                                  return std::abs(scheme.value(grid, c, field, x) - f(x));
+                                });
 }
 
 flow::StaggeredGrid walled_stretched_grid() {
@@ -143,20 +154,14 @@ TEST(Interpolation, TriquadraticIsThirdOrder) {
 double largest_gradient_error(const flow::StaggeredGrid& grid, const Interpolation& scheme,
                               const Field& f, const std::function<Vec3(const Vec3&)>& gradient,
                               int points = 300) {
-  std::mt19937 random(11);
-  std::uniform_real_distribution<double> u(0, 1);
-  double worst = 0;
-  for (int c : {0, 1, 2, flow::pressure}) {
-    const SampledField field(grid, c, f);
-    for (int n = 0; n < points; ++n) {
-      Vec3 x;
-      for (int d = 0; d < 3; ++d) x(d) = grid.axis(d).lower() + u(random) * grid.axis(d).length();
-      for (int d = 0; d < 3; ++d)
-        worst = std::max(
-            worst, std::abs(scheme.derivative(grid, c, field.local(), x, d) - gradient(x)(d)));
-    }
-  }
-  return worst;
+  return worst_at_random_points(
+      grid, f, points, 11, [&](int c, const flow::LocalField& field, const Vec3& x) {
+        double worst = 0;
+        for (int d = 0; d < 3; ++d)
+          worst =
+              std::max(worst, std::abs(scheme.derivative(grid, c, field, x, d) - gradient(x)(d)));
+        return worst;
+      });
 }
 
 TEST(Interpolation, GradientsAreExactForTheFieldsEachSchemeReproduces) {
