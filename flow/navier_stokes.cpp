@@ -62,6 +62,9 @@ NavierStokes::NavierStokes(const StaggeredGrid& grid, const FlowSettings& settin
     : grid_(grid), settings_(settings) {
   if (!(settings_.viscosity > 0)) throw Error("the viscosity must be positive");
   if (!(settings_.time_step > 0)) throw Error("the time step must be positive");
+  if (settings_.bulk_velocity > 0 && !grid_.periodic(0))
+    throw Error("a constant mass flux (bulk_velocity) needs a periodic x direction");
+  driving_ = settings_.body_force.x();
   // Matrices need only the 7-point star: a DM of that stencil on the same layout.
   const PetscInt *lx, *ly, *lz;
   PetscInt px, py, pz;
@@ -308,11 +311,23 @@ void NavierStokes::assemble_poisson_matrix() {
 
 NavierStokes::~NavierStokes() = default;
 
+// The mean pressure gradient drives the predictor with its last estimate; a uniform shift of u
+// along the periodic x (divergence free) then puts the mean back at the bulk velocity, and the
+// shift over the step corrects the estimate. In a steady flow the shift vanishes and the driving
+// is the flow's own pressure gradient (not a splitting of it between the viscous step and the
+// shift, which would leave an O(dt) error at the walls).
+void NavierStokes::hold_mass_flux() {
+  const double shift = settings_.bulk_velocity - mean_velocity().x();
+  PETSC_CHECK(VecShift(velocity_[0], shift));
+  driving_ += shift / settings_.time_step;
+}
+
 void NavierStokes::step() {
   const double start = MPI_Wtime();
   if (has_outflow_) advance_outflow();
   predict();
   project();
+  if (settings_.bulk_velocity > 0) hold_mass_flux();
   finish_step();
   check_stability();
   const double poisson = timings_.poisson, momentum = timings_.momentum, forcing = timings_.forcing;
@@ -368,7 +383,7 @@ void NavierStokes::predict() {
         return;
       }
       const double grad_p = (p.at(n) - p.at(shifted(n, c, -1))) / grid_.control_width(c, c, n[c]);
-      const double source = -V * grad_p + V * settings_.body_force(c);
+      const double source = -V * grad_p + V * (c == 0 ? driving_ : settings_.body_force(c));
       if (explicit_viscous) {
         // V/dt (u* - u^n) = -(3/2 E^n - 1/2 E^(n-1)) + sources, E = N - nu (L u^n + b), with
         // nu (L u^n + b) = 2 (V/dt u^n - M u^n) + nu b from the assembled M = V/dt - nu/2 L.

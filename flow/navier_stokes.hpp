@@ -37,6 +37,10 @@ struct FlowSettings {
   // by AB2 with the convective term (no solves; the construction refuses a time step whose
   // viscous number dt nu sum_d 1/h_d^2 exceeds AB2's 1/4, as CaNS does by default).
   enum class Viscous { crank_nicolson, explicit_ab2 } viscous = Viscous::crank_nicolson;
+  // Constant mass flux (channels): > 0 holds the mean x velocity at this value, by a uniform
+  // correction after each projection (x must be periodic); the mean pressure gradient that this
+  // implies is driving_acceleration(). 0: the body force alone drives the flow.
+  double bulk_velocity = 0;
   // The LES sub-grid model (flow/les/): "none" is DNS. Its stress is explicit, with convection.
   SubgridSettings subgrid = SubgridSettings{};
 };
@@ -79,6 +83,10 @@ class NavierStokes {
   const SolveReport& poisson_report() const { return poisson_; }
   const std::array<SolveReport, 3>& velocity_reports() const { return velocity_reports_; }
   const StepTimings& timings() const { return timings_; }
+  // The x acceleration that drives the flow: the body force, or at constant mass flux the mean
+  // pressure gradient (over rho) that holds it, as estimated after the last step (in a channel of
+  // half-height h, u_tau^2 / h).
+  double driving_acceleration() const { return driving_; }
   // The LES model (nullptr in DNS) and the eddy viscosity of the last step's predictor.
   const SubgridModel* subgrid_model() const { return subgrid_.get(); }
   Vec eddy_viscosity() const { return eddy_viscosity_; }
@@ -122,6 +130,7 @@ class NavierStokes {
   // `velocity_increment` over one step.
   void add_forcing(int c, Vec velocity_increment);
   void advance_outflow();
+  void hold_mass_flux();
   void predict();
   void project();
   void check_stability() const;
@@ -165,6 +174,7 @@ class NavierStokes {
   double poisson_before_ = 0, momentum_before_ = 0, forcing_before_ = 0;
   double time_ = 0;
   long steps_ = 0;
+  double driving_ = 0;
 };
 
 }  // namespace shapeflow::flow

@@ -123,6 +123,38 @@ TEST_F(FlowTest, ExplicitViscousPoiseuilleIsExactAndItsLimitIsEnforced) {
   }
 }
 
+// At constant mass flux a plug flow U_b develops into Poiseuille's profile G / (2 nu) y (H - y),
+// and the driving the solver finds is its pressure gradient G. The solver's bulk velocity is the
+// volume sum over the cells (the midpoint rule), whose mean of y (H - y) is H^2/6 + h^2/12, so
+// G = 2 nu U_b / (H^2/6 + h^2/12): 0.8% below the continuous 12 nu U_b / H^2 at h = H/8.
+TEST_F(FlowTest, ConstantMassFluxReachesPoiseuilleAndItsPressureGradient) {
+  const double nu = 0.05, bulk = 0.3, H = 1.0;
+  const StaggeredGrid grid = test::channel(PETSC_COMM_SELF, 8, H);
+  NavierStokes flow(grid, {.viscosity = nu, .time_step = 0.05, .bulk_velocity = bulk});
+  flow.set_velocity([&](const Vec3&) { return Vec3(bulk, 0, 0); });
+  // The slowest mode decays as exp(-4 pi^2 nu t / H^2) (the plug's deviation is symmetric): 1e-12
+  // of it is left at t = 15.
+  for (int s = 0; s < 300; ++s) {
+    flow.step();
+    EXPECT_NEAR(flow.mean_velocity().x(), bulk, 1e-13);
+  }
+  const double h = H / 8, gradient = 2 * nu * bulk / (H * H / 6 + h * h / 12);
+  const double error = flow.largest_error(
+      [&](const Vec3& x) { return Vec3(gradient / (2 * nu) * x.y() * (H - x.y()), 0, 0); });
+  std::printf("constant mass flux: largest error / peak %.2e, driving %.8e (expected %.8e)\n",
+              error / (1.5 * bulk), flow.driving_acceleration(), gradient);
+  EXPECT_LT(error / (1.5 * bulk), 1e-9);
+  EXPECT_NEAR(flow.driving_acceleration(), gradient, 1e-9 * gradient);
+  Boundaries closed = Boundaries::all_periodic();  // walls across x: no mass flux to hold
+  closed.side[0][0] = closed.side[0][1] = BoundaryCondition::wall();
+  closed.side[1][0] = closed.side[1][1] = BoundaryCondition::wall();
+  const StaggeredGrid box(
+      PETSC_COMM_SELF,
+      {Axis::uniform(0, 1, 4), Axis::uniform(0, H, 8), Axis::uniform(0, 1, 4, true)}, closed);
+  EXPECT_THROW(NavierStokes(box, {.viscosity = nu, .time_step = 0.05, .bulk_velocity = bulk}),
+               Error);
+}
+
 // Plane Poiseuille flow driven by a body force G: u = G / (2 nu) y (H - y). The quadratic wall
 // closure and the central interior stencil are exact for it, so the grid solution equals the
 // exact profile to the solver tolerance whatever the resolution; from rest it is reached too.
