@@ -6,6 +6,7 @@ add_library(shapeflow_flow
   staggered_grid.cpp
   laplacian.cpp
   convection.cpp
+  channel_statistics.cpp
   les/subgrid_model.cpp
   les/smagorinsky.cpp
   les/subgrid_stress.cpp
