@@ -153,6 +153,24 @@ TEST_F(DemCommand, AnUnstableDistributedRunStopsEveryRank) {
   EXPECT_NE(r.output.find("particle"), std::string::npos) << r.output;
 }
 
+// A layout of ranks that does not fit the run or the box is refused naming the key, before any
+// output is written.
+TEST_F(DemCommand, RefusesARankLayoutThatDoesNotFit) {
+  const std::string c = write_case(bed);
+  auto r =
+      test::run_on(2, "dem " + c + " --set 'dem.processors=[3,1,1]' -o " + (dir / "a").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("dem.processors: 3 x 1 x 1 ranks, but the run has 2"), std::string::npos)
+      << r.output;
+  // 0.03 m across x holds three parts a halo (2 x 3.7 mm + 0.5 mm) wide, not four.
+  r = test::run_on(4, "dem " + c + " --set 'dem.processors=[4,1,1]' -o " + (dir / "b").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("dem.processors"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("too small for 4 ranks as 4 x 1 x 1"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "a"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "b"));
+}
+
 TEST_F(DemCommand, RefusesATimeStepThatDoesNotResolveContacts) {
   const auto r = test::run("dem " + write_case(bed) + " --set dem.time_step=2e-4 -o " +
                            (dir / "out").string());
