@@ -25,6 +25,18 @@ Axis Axis::uniform(double lower, double upper, int cells, bool periodic) {
   return Axis(std::move(f), periodic);
 }
 
+Axis Axis::wall_refined(double lower, double upper, int cells, double beta) {
+  if (cells < 2 || !(upper > lower) || !(beta > 0))
+    throw Error("a wall-refined axis needs cells >= 2, upper > lower and beta > 0");
+  std::vector<double> f(cells + 1);
+  for (int i = 0; i <= cells; ++i)
+    f[i] = lower +
+           0.5 * (upper - lower) * (1 + std::tanh(beta * (2.0 * i / cells - 1)) / std::tanh(beta));
+  f.front() = lower;
+  f.back() = upper;
+  return Axis(std::move(f));
+}
+
 namespace {
 // Widths h r, h r^2, ..., h r^m covering `span` exactly: m is the fewest cells that reach it at
 // the largest ratio, and r <= ratio is then found by bisection, so that the growth stays smooth

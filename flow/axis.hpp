@@ -16,6 +16,10 @@ class Axis {
   // `ratio` each (at most) up to the ends; the end cells are adjusted to land on lower and upper.
   static Axis stretched(double lower, double upper, double block_lower, double block_upper,
                         double h, double ratio);
+  // Cells clustered at both ends (a channel's walls): faces
+  //   x_i = lower + L/2 (1 + tanh(beta (2i/n - 1)) / tanh(beta)),
+  // symmetric, finest at the ends; beta > 0 (larger: finer at the walls).
+  static Axis wall_refined(double lower, double upper, int cells, double beta);
 
   int cells() const { return int(faces_.size()) - 1; }
   bool periodic() const { return periodic_; }

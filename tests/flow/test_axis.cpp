@@ -2,6 +2,8 @@
 // the ends, which land exactly on the bounds), and a uniform axis has its cells equal.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "flow/axis.hpp"
 
@@ -20,6 +22,24 @@ TEST(Axis, StretchedGrowsSmoothlyAndLandsOnTheBounds) {
         EXPECT_NEAR(a.width(i), 0.1, 1e-12);
       }
   }
+}
+
+// The channel grid: symmetric, finest at the walls, the first width from the formula, smooth.
+TEST(Axis, WallRefinedIsSymmetricAndFinestAtTheWalls) {
+  const double beta = 2.0;
+  const Axis a = Axis::wall_refined(-1, 1, 48, beta);
+  EXPECT_EQ(a.cells(), 48);
+  EXPECT_DOUBLE_EQ(a.lower(), -1);
+  EXPECT_DOUBLE_EQ(a.upper(), 1);
+  for (int i = 0; i <= 48; ++i) EXPECT_NEAR(a.face(i), -a.face(48 - i), 1e-14);
+  const double first = 1 + std::tanh(beta * (2.0 / 48 - 1)) / std::tanh(beta);
+  EXPECT_NEAR(a.width(0), first, 1e-14);
+  EXPECT_NEAR(a.smallest_width(), first, 1e-14);
+  EXPECT_NEAR(a.largest_width(), a.width(23), 1e-14);  // at the centre
+  // The widths grow monotonically from the walls, by the most between the first two cells.
+  for (int i = 0; i < 23; ++i) EXPECT_LT(a.width(i), a.width(i + 1));
+  EXPECT_NEAR(a.largest_growth(), a.width(1) / a.width(0), 1e-12);
+  EXPECT_THROW(Axis::wall_refined(0, 1, 8, 0.0), Error);
 }
 
 TEST(Axis, UniformAndBadInput) {
