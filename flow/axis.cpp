@@ -98,9 +98,15 @@ double Axis::width_wrapped(int i) const {
 double Axis::centre_wrapped(int i) const {
   const int n = cells();
   if (i >= 0 && i < n) return centre(i);
-  if (!periodic_) {  // ghost cells mirrored about the boundary face
-    return i < 0 ? lower() - (centre(-i - 1) - lower())
-                 : upper() + (upper() - centre(2 * n - 1 - i));
+  if (!periodic_) {
+    // Ghost cells mirrored about the boundary face; those beyond the mirror of the whole axis
+    // (a short axis: the grid tabulates four ghosts) continue at the last mirrored width.
+    if (i < 0) {
+      const int m = -i - 1, k = std::min(m, n - 1);
+      return lower() - (centre(k) - lower()) - (m - k) * width(n - 1);
+    }
+    const int m = 2 * n - 1 - i, k = std::max(m, 0);
+    return upper() + (upper() - centre(k)) + (k - m) * width(0);
   }
   const int wraps = int(std::floor(double(i) / n));
   return centre(i - wraps * n) + wraps * length();

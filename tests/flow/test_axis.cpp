@@ -42,6 +42,15 @@ TEST(Axis, WallRefinedIsSymmetricAndFinestAtTheWalls) {
   EXPECT_THROW(Axis::wall_refined(0, 1, 8, 0.0), Error);
 }
 
+// A walled axis of fewer cells than the grid's tabulated ghosts: mirrored ghost centres, then a
+// monotone continuation (read beyond the faces before; the sanitizer build caught it).
+TEST(Axis, ShortWalledAxisHasMonotoneGhostCentres) {
+  const Axis a = Axis::uniform(0, 1, 2);
+  EXPECT_DOUBLE_EQ(a.centre_wrapped(-1), -0.25);
+  EXPECT_DOUBLE_EQ(a.centre_wrapped(2), 1.25);
+  for (int i = -6; i < 8; ++i) EXPECT_LT(a.centre_wrapped(i), a.centre_wrapped(i + 1)) << i;
+}
+
 TEST(Axis, UniformAndBadInput) {
   const Axis a = Axis::uniform(0, 2, 8, true);
   EXPECT_EQ(a.cells(), 8);
