@@ -115,6 +115,15 @@ TEST(Interpolation, TriquadraticIsExactForQuadraticFieldsNextToWallsOnStretchedG
   EXPECT_GT(cubic, 1e-6);
 }
 
+// The unit cube, periodic in every direction, n cells a side.
+flow::StaggeredGrid periodic_unit_box(int n) {
+  return flow::StaggeredGrid(
+      MPI_COMM_WORLD,
+      {flow::Axis::uniform(0, 1, n, true), flow::Axis::uniform(0, 1, n, true),
+       flow::Axis::uniform(0, 1, n, true)},
+      flow::Boundaries::all_periodic());
+}
+
 // The observed order between grids of 32 and 64 cells per period on a smooth periodic field (16
 // to 32 is not yet asymptotic for the 27-point scheme: 2.78).
 double observed_order(const std::string& name) {
@@ -125,12 +134,7 @@ double observed_order(const std::string& name) {
   const auto scheme = make_interpolation(name);
   double e[2];
   for (int level = 0; level < 2; ++level) {
-    const int n = 32 << level;
-    const flow::StaggeredGrid grid(
-        MPI_COMM_WORLD,
-        {flow::Axis::uniform(0, 1, n, true), flow::Axis::uniform(0, 1, n, true),
-         flow::Axis::uniform(0, 1, n, true)},
-        flow::Boundaries::all_periodic());
+    const flow::StaggeredGrid grid = periodic_unit_box(32 << level);
     e[level] = largest_error(grid, *scheme, f, 1000);
   }
   std::printf("%s: largest error %.3e (32 cells), %.3e (64 cells), order %.2f\n", name.c_str(),
@@ -197,12 +201,7 @@ TEST(Interpolation, GradientsAreFirstAndSecondOrder) {
        {std::pair{"trilinear", 1.0}, std::pair{"triquadratic", 2.0}}) {
     double e[2];
     for (int level = 0; level < 2; ++level) {
-      const int n = 32 << level;
-      const flow::StaggeredGrid grid(
-          MPI_COMM_WORLD,
-          {flow::Axis::uniform(0, 1, n, true), flow::Axis::uniform(0, 1, n, true),
-           flow::Axis::uniform(0, 1, n, true)},
-          flow::Boundaries::all_periodic());
+      const flow::StaggeredGrid grid = periodic_unit_box(32 << level);
       e[level] = largest_gradient_error(grid, *make_interpolation(name), f, gradient);
     }
     const double order = std::log2(e[0] / e[1]);
