@@ -1,5 +1,7 @@
 #include "cli/command.hpp"
 
+#include <sstream>
+
 #include "core/error.hpp"
 
 namespace shapeflow::cli {
@@ -26,6 +28,28 @@ std::filesystem::path prepare_output_dir(const CommonOptions& options) {
   if (ec) throw Error("cannot create the output folder " + dir.string() + ": " + ec.message());
   std::filesystem::remove(dir / "summary.json", ec);
   return dir;
+}
+
+void start_flow_from(flow::NavierStokes& flow, const std::string& checkpoint) {
+  if (!std::filesystem::exists(checkpoint))
+    throw InputError("--initial-flow " + checkpoint + ": no such file");
+  try {
+    flow.start_from(checkpoint);
+  } catch (const InputError& e) {
+    throw InputError("--initial-flow: " + std::string(e.what()));
+  }
+}
+
+std::string case_without_run_and_output(const std::string& resolved) {
+  std::string kept, line;
+  std::istringstream in(resolved);
+  bool keep = true;
+  while (std::getline(in, line)) {
+    if (line.rfind("[", 0) == 0)
+      keep = line.rfind("[run]", 0) != 0 && line.rfind("[output]", 0) != 0;
+    if (keep) kept += line + "\n";
+  }
+  return kept;
 }
 
 }  // namespace shapeflow::cli

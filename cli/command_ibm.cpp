@@ -116,22 +116,10 @@ void write_ibm_checkpoint(const std::filesystem::path& path, const ibm::DirectFo
   h5.close();
 }
 
-// The resolved case without its [run] and [output] sections: what a restart may not change.
-std::string physical_case(const std::string& resolved) {
-  std::string kept, line;
-  std::istringstream in(resolved);
-  bool keep = true;
-  while (std::getline(in, line)) {
-    if (line.rfind("[", 0) == 0)
-      keep = line.rfind("[run]", 0) != 0 && line.rfind("[output]", 0) != 0;
-    if (keep) kept += line + "\n";
-  }
-  return kept;
-}
-
 std::deque<Sample> read_ibm_checkpoint(const std::filesystem::path& path,
                                        ibm::DirectForcing& solver, const std::string& case_text) {
-  if (physical_case(read_hdf5_string_attribute(path, "case")) != physical_case(case_text))
+  if (case_without_run_and_output(read_hdf5_string_attribute(path, "case")) !=
+      case_without_run_and_output(case_text))
     throw InputError("--restart " + path.string() +
                      ": the checkpoint is of another case (its particle, flow, grid or ibm "
                      "settings differ; only [run] and [output] may change on a restart)");
@@ -169,13 +157,7 @@ int run_ibm(const IbmOptions& ibm_options) {
     spdlog::info("restarted from {} at t = {:.6g} (step {})", ibm_options.restart, solver.time(),
                  solver.step_count());
   } else if (!ibm_options.initial_flow.empty()) {
-    if (!std::filesystem::exists(ibm_options.initial_flow))
-      throw InputError("--initial-flow " + ibm_options.initial_flow + ": no such file");
-    try {
-      solver.start_from(ibm_options.initial_flow);
-    } catch (const InputError& e) {
-      throw InputError("--initial-flow: " + std::string(e.what()));
-    }
+    start_flow_from(solver, ibm_options.initial_flow);
     spdlog::info("flow started from {} (a neighbour's state; the clock starts at 0)",
                  ibm_options.initial_flow);
   }

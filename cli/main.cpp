@@ -28,9 +28,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", code_version());
   app.require_subcommand(1);
   std::vector<cli::Command> commands{
-      cli::register_shape_command(app), cli::register_dem_command(app),
-      cli::register_ibm_command(app),   cli::register_sweep_command(app),
-      cli::register_fit_command(app),   cli::register_correlation_command(app)};
+      cli::register_shape_command(app),  cli::register_dem_command(app),
+      cli::register_ibm_command(app),    cli::register_sweep_command(app),
+      cli::register_fit_command(app),    cli::register_correlation_command(app),
+      cli::register_channel_command(app)};
 
   std::vector<std::string> reversed(ours.rbegin(), ours.rend());
   try {
@@ -48,8 +49,15 @@ int main(int argc, char** argv) {
       if (!command.app->parsed()) continue;
       try {
         return command.run();
-      } catch (const InputError&) {
-        throw;  // the same on every rank: they all stop
+      } catch (const InputError& e) {
+        // The same on every rank: they all stop, and one message is enough. The others wait
+        // for it: a rank that exits first makes mpirun stop the job, rank 0's message unprinted.
+        if (rank == 0) {
+          std::fprintf(stderr, "shapeflow: error: %s\n", e.what());
+          std::fflush(stderr);
+        }
+        if (Runtime::size() > 1) MPI_Barrier(MPI_COMM_WORLD);
+        return 2;
       } catch (const std::exception& e) {
         // A failure on one rank (an instability, a particle through a wall) leaves the others
         // waiting in a collective: stop them all, as LAMMPS's error->one does.

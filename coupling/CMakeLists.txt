@@ -10,5 +10,8 @@ add_library(shapeflow_coupling
   particle_loads.cpp
   grid_fluid.cpp
   momentum_source.cpp
+  point_particle_coupling.cpp
+  particle_case.cpp
+  channel_particle_statistics.cpp
 )
 target_link_libraries(shapeflow_coupling PUBLIC shapeflow_ibm shapeflow_dem shapeflow_correlations)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <mpi.h>
 
@@ -20,9 +21,16 @@ std::vector<double> zero3() {
 }
 }  // namespace
 
-void declare_dem_keys(Schema& s, const CaseFile& file) {
-  s.real("dem.time_step").with_unit("s").positive().describe("time step");
-  s.real("dem.end_time").with_unit("s").positive().describe("simulated time");
+void declare_dem_keys(Schema& s, const CaseFile& file, bool embedded) {
+  if (embedded)
+    s.real("dem.time_step")
+        .with_unit("s")
+        .at_least(0)
+        .by_default(0.0)
+        .describe("largest particle time step (0: the fluid's; sub-steps divide the fluid's)");
+  else
+    s.real("dem.time_step").with_unit("s").positive().describe("time step");
+  if (!embedded) s.real("dem.end_time").with_unit("s").positive().describe("simulated time");
   s.string("dem.integrator")
       .one_of(rotation_integrator_names())
       .by_default(std::string("seelen_2016"))
@@ -55,41 +63,44 @@ void declare_dem_keys(Schema& s, const CaseFile& file) {
       .describe(
           "stop when the total energy exceeds its largest allowed value by this fraction "
           "(checked only without moving walls or external forces)");
-  s.real_list("dem.processors")
-      .by_default(std::vector<double>{0, 0, 0})
-      .describe(
-          "MPI ranks along x, y and z (as LAMMPS's processors command); 0: PETSc decides, with "
-          "every rank's part at least a halo wide");
+  if (!embedded)
+    s.real_list("dem.processors")
+        .by_default(std::vector<double>{0, 0, 0})
+        .describe(
+            "MPI ranks along x, y and z (as LAMMPS's processors command); 0: PETSc decides, with "
+            "every rank's part at least a halo wide");
   s.integer("dem.seed")
       .at_least(0)
       .by_default(std::int64_t{1})
       .describe("random seed for placement");
 
-  s.real_list("domain.lower").with_unit("m").describe("lower corner of the domain");
-  s.real_list("domain.upper").with_unit("m").describe("upper corner of the domain");
-  s.string("domain.periodic")
-      .by_default(std::string(""))
-      .describe("periodic directions, e.g. \"xy\" (none by default)");
-  s.boolean("domain.walls").by_default(true).describe("walls on the non-periodic sides");
   s.string("domain.wall_material")
       .by_default(std::string(""))
       .describe("material of the domain walls (default: the first material)");
+  if (!embedded) {
+    s.real_list("domain.lower").with_unit("m").describe("lower corner of the domain");
+    s.real_list("domain.upper").with_unit("m").describe("upper corner of the domain");
+    s.string("domain.periodic")
+        .by_default(std::string(""))
+        .describe("periodic directions, e.g. \"xy\" (none by default)");
+    s.boolean("domain.walls").by_default(true).describe("walls on the non-periodic sides");
 
-  s.real("output.interval")
-      .with_unit("s")
-      .at_least(0)
-      .by_default(0.0)
-      .describe("time between particle snapshots (0: first and last only)");
-  s.real("output.energy_interval")
-      .with_unit("s")
-      .at_least(0)
-      .by_default(0.0)
-      .describe("time between lines of energies.csv (0: every 1% of the run)");
-  s.real("output.checkpoint_interval")
-      .with_unit("s")
-      .at_least(0)
-      .by_default(0.0)
-      .describe("time between checkpoints (0: at the end only)");
+    s.real("output.interval")
+        .with_unit("s")
+        .at_least(0)
+        .by_default(0.0)
+        .describe("time between particle snapshots (0: first and last only)");
+    s.real("output.energy_interval")
+        .with_unit("s")
+        .at_least(0)
+        .by_default(0.0)
+        .describe("time between lines of energies.csv (0: every 1% of the run)");
+    s.real("output.checkpoint_interval")
+        .with_unit("s")
+        .at_least(0)
+        .by_default(0.0)
+        .describe("time between checkpoints (0: at the end only)");
+  }
 
   for (const auto& m : file.instances("materials")) {
     const std::string p = "materials." + m + ".";
@@ -161,7 +172,8 @@ void declare_dem_keys(Schema& s, const CaseFile& file) {
   }
 }
 
-DemRun build_dem(const Case& c, const CaseFile& file) {
+DemRun build_dem(const Case& c, const CaseFile& file,
+                 const std::optional<DemEmbedding>& embedding) {
   DemRun run;
   // Materials by name.
   const auto material_names = file.instances("materials");
@@ -184,12 +196,17 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
     return int(it - material_names.begin());
   };
 
-  Domain domain{c.vec3("domain.lower"), c.vec3("domain.upper"), {false, false, false}};
-  if ((domain.upper - domain.lower).minCoeff() <= 0)
-    c.fail("domain.upper", "must exceed domain.lower in every direction");
-  for (char ch : c.string("domain.periodic")) {
-    if (ch < 'x' || ch > 'z') c.fail("domain.periodic", "expected letters among x, y, z");
-    domain.periodic[ch - 'x'] = true;
+  Domain domain;
+  if (embedding) {
+    domain = embedding->domain;
+  } else {
+    domain = {c.vec3("domain.lower"), c.vec3("domain.upper"), {false, false, false}};
+    if ((domain.upper - domain.lower).minCoeff() <= 0)
+      c.fail("domain.upper", "must exceed domain.lower in every direction");
+    for (char ch : c.string("domain.periodic")) {
+      if (ch < 'x' || ch > 'z') c.fail("domain.periodic", "expected letters among x, y, z");
+      domain.periodic[ch - 'x'] = true;
+    }
   }
 
   // Types: shapes, fillings and true mass properties.
@@ -204,7 +221,7 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
   }
 
   std::vector<Wall> walls;
-  if (c.boolean("domain.walls")) {
+  if (embedding || c.boolean("domain.walls")) {
     const int material =
         c.string("domain.wall_material").empty() ? 0 : material_index("domain.wall_material");
     walls = box_walls(domain.lower, domain.upper, domain.periodic, material);
@@ -235,6 +252,24 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
 
   DemSettings settings;
   settings.time_step = c.real("dem.time_step");
+  int sub_steps = 1;
+  if (embedding) {
+    // Whole sub-steps of the fluid's step, each at most dem.time_step and a fraction of the
+    // shortest Stokes response time m / (3 pi mu d_eq) (the drag is explicit in the DEM).
+    double largest = embedding->time_step;
+    if (settings.time_step > 0) largest = std::min(largest, settings.time_step);
+    run.response_time = std::numeric_limits<double>::infinity();
+    for (const ParticleType& t : types)
+      if (embedding->fluid_viscosity > 0) {
+        const double d_eq = std::cbrt(6 * t.mass / (pi * t.density));
+        run.response_time =
+            std::min(run.response_time, t.mass / (3 * pi * embedding->fluid_viscosity * d_eq));
+      }
+    largest = std::min(largest, run.response_time / embedding->steps_per_response_time);
+    sub_steps = int(std::ceil(embedding->time_step / largest * (1 - 1e-12)));
+    settings.time_step = embedding->time_step / sub_steps;
+    settings.particle_collisions = embedding->particle_collisions;
+  }
   settings.gravity = c.vec3("dem.gravity");
   settings.skin = c.real("dem.skin");
   run.system = std::make_unique<DemSystem>(
@@ -249,36 +284,51 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
     fastest = std::max(fastest, placement.place(c, "types." + run.type_names[k] + ".", int(k),
                                                 domain, system.particles));
   // Every rank placed every particle (the same, from the same seed); each keeps its own.
-  const std::vector<double>& processors = c.real_list("dem.processors");
-  std::array<int, 3> layout{0, 0, 0};
-  for (std::size_t k = 0; k < processors.size(); ++k) {
-    if (processors.size() != 3 || processors[k] < 0 || processors[k] != std::floor(processors[k]))
-      c.fail("dem.processors", "give three whole numbers of ranks (0: PETSc decides)");
-    layout[k] = int(processors[k]);
+  if (embedding) {
+    system.distribute(embedding->decomposition(system.halo()));
+  } else {
+    const std::vector<double>& processors = c.real_list("dem.processors");
+    std::array<int, 3> layout{0, 0, 0};
+    for (std::size_t k = 0; k < processors.size(); ++k) {
+      if (processors.size() != 3 || processors[k] < 0 || processors[k] != std::floor(processors[k]))
+        c.fail("dem.processors", "give three whole numbers of ranks (0: PETSc decides)");
+      layout[k] = int(processors[k]);
+    }
+    int ranks;
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    if (layout[0] * layout[1] * layout[2] != 0 && layout[0] * layout[1] * layout[2] != ranks)
+      c.fail("dem.processors", fmt::format("{} x {} x {} ranks, but the run has {}", layout[0],
+                                           layout[1], layout[2], ranks));
+    try {
+      system.distribute(
+          Decomposition::with_min_width(MPI_COMM_WORLD, domain, system.halo(), layout));
+    } catch (const InputError& e) {
+      c.fail("dem.processors", e.what());
+    }
   }
-  int ranks;
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  if (layout[0] * layout[1] * layout[2] != 0 && layout[0] * layout[1] * layout[2] != ranks)
-    c.fail("dem.processors", fmt::format("{} x {} x {} ranks, but the run has {}", layout[0],
-                                         layout[1], layout[2], ranks));
-  try {
-    system.distribute(Decomposition::with_min_width(MPI_COMM_WORLD, domain, system.halo(), layout));
-  } catch (const InputError& e) {
-    c.fail("dem.processors", e.what());
-  }
-  system.initialise();
-
   // Time-step check against the stiffest pair (issue 3: at least 10 steps per contact).
   run.impact_speed = c.real("dem.impact_speed");
   if (run.impact_speed == 0) {
     const double g = settings.gravity.norm();
     const double drop =
         g > 0 ? std::abs((domain.upper - domain.lower).dot(settings.gravity / g)) : 0;
-    run.impact_speed = std::max({fastest, std::sqrt(2 * g * drop), 0.1});
+    run.impact_speed =
+        std::max({fastest, std::sqrt(2 * g * drop), 0.1, embedding ? embedding->speed : 0.0});
   }
   run.steps_per_contact = system.steps_per_contact(run.impact_speed);
   run.steps_per_rayleigh = system.steps_per_rayleigh_time();
-  const double resolved = std::min(run.steps_per_contact, run.steps_per_rayleigh);
+  double resolved = std::min(run.steps_per_contact, run.steps_per_rayleigh);
+  if (embedding && c.real("dem.time_step") == 0 && resolved < 10) {
+    // More sub-steps: as many as a contact needs.
+    const int more = int(std::ceil(10 / resolved * (1 + 1e-9)));
+    sub_steps *= more;
+    settings.time_step /= more;
+    system.set_time_step(settings.time_step);
+    run.steps_per_contact *= more;
+    run.steps_per_rayleigh *= more;
+    resolved *= more;
+  }
+  run.sub_steps = sub_steps;
   if (resolved < 10 && !c.boolean("dem.force_time_step"))
     c.fail(
         "dem.time_step",
@@ -288,7 +338,10 @@ DemRun build_dem(const Case& c, const CaseFile& file) {
                     resolved, run.impact_speed, run.steps_per_contact, run.steps_per_rayleigh,
                     settings.time_step * resolved / 10));
 
+  system.initialise();
+
   run.energy_growth_limit = c.real("dem.energy_growth_limit");
+  if (embedding) return run;
   run.end_time = c.real("dem.end_time");
   run.output_interval = c.real("output.interval");
   run.energy_interval =

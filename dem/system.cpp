@@ -389,6 +389,7 @@ void DemSystem::compute_forces() {
     using Law = std::decay_t<decltype(law)>;
     const bool spheres_only = omega_ == particles.omega_body.data();
     auto all_pairs = [&](auto spheres, auto ghosts) {
+      if (!settings_.particle_collisions) return;
       for (auto& pair : neighbours_.pairs())
         contact<Law, decltype(spheres)::value, decltype(ghosts)::value>(law, pair, tally);
     };

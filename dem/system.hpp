@@ -27,6 +27,9 @@ struct DemSettings {
   Vec3 gravity = Vec3::Zero();
   double skin = 0;  // 0: a quarter of the smallest particle's volume-equivalent radius
   double max_overlap_fraction = 0.5;  // of the smaller radius: beyond it the run stops
+  // Contacts between particles (off: only walls; point-particle runs in one- and two-way
+  // coupling, where particles pass through each other).
+  bool particle_collisions = true;
 };
 
 struct Energies {  // over all ranks
@@ -65,6 +68,8 @@ class DemSystem {
   // Call once after adding particles: converts the initial angular velocities to what the
   // rotation scheme stores.
   void initialise();
+  // Before initialise() (the rotation schemes start from a half step of this size).
+  void set_time_step(double dt) { settings_.time_step = dt; }
   void step();
 
   Energies energies() const;  // collective

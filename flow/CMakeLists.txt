@@ -10,6 +10,7 @@ add_library(shapeflow_flow
   les/subgrid_model.cpp
   les/smagorinsky.cpp
   les/subgrid_stress.cpp
+  channel_case.cpp
   navier_stokes.cpp
   outflow.cpp
   diagnostics.cpp

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/hdf5_file.hpp"
 #include "flow/field_access.hpp"
 #include "flow/grid_loops.hpp"
 
@@ -86,6 +87,29 @@ void ChannelStatistics::write_csv(const std::filesystem::path& path, double nu,
   }
   out.close();
   commit_partial(path);
+}
+
+void ChannelStatistics::write_state(Hdf5Writer& h5) const {
+  int rank;
+  MPI_Comm_rank(grid_.comm(), &rank);
+  std::vector<double> rows;
+  if (rank == 0) {
+    rows.assign(7, 0.0);
+    rows[0] = double(samples_);
+    for (const auto& s : sums_) rows.insert(rows.end(), s.begin(), s.end());
+  }
+  h5.write_rows("/channel_statistics", rows, 7);
+}
+
+void ChannelStatistics::read_state(const std::filesystem::path& file) {
+  const Hdf5Dataset rows = read_hdf5_dataset(file, "/channel_statistics");
+  if (rows.values.size() != 7 * (sums_.size() + 1))
+    throw InputError(file.string() + ": its channel statistics have " +
+                     std::to_string(rows.values.size() / 7 - 1) + " rows, the grid " +
+                     std::to_string(sums_.size()));
+  samples_ = long(rows.values[0]);
+  for (std::size_t j = 0; j < sums_.size(); ++j)
+    for (std::size_t q = 0; q < 7; ++q) sums_[j][q] = rows.values[7 * (j + 1) + q];
 }
 
 }  // namespace shapeflow::flow

@@ -9,6 +9,10 @@
 
 #include "flow/navier_stokes.hpp"
 
+namespace shapeflow {
+class Hdf5Writer;
+}
+
 namespace shapeflow::flow {
 
 struct ChannelProfile {
@@ -29,6 +33,10 @@ class ChannelStatistics {
   // u'+, v'+, w'+ and -<u'v'>+: a CSV written by rank 0 under a temporary name. Collective.
   void write_csv(const std::filesystem::path& path, double viscosity,
                  double friction_velocity) const;
+  // The sums so far in a checkpoint (/channel_statistics), and back. Collective; read_state
+  // throws when the file's rows are not this grid's.
+  void write_state(Hdf5Writer& h5) const;
+  void read_state(const std::filesystem::path& file);
 
  private:
   const StaggeredGrid& grid_;

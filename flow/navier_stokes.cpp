@@ -429,6 +429,11 @@ void NavierStokes::add_forcing(int c, Vec velocity_increment) {
   PETSC_CHECK(VecAXPY(rhs_[c], 1.0 / settings_.time_step, work_));
 }
 
+void NavierStokes::add_acceleration(int c, Vec acceleration) {
+  PETSC_CHECK(VecPointwiseMult(work_, acceleration, volume_[c]));
+  PETSC_CHECK(VecAXPY(rhs_[c], 1.0, work_));
+}
+
 // -L phi = -V div(u*) / dt; then u = u* - dt grad(phi) on the faces that are not prescribed.
 void NavierStokes::project() {
   const double dt = settings_.time_step;

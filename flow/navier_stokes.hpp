@@ -129,6 +129,8 @@ class NavierStokes {
   // Adds to component c's predictor the forcing that changes the velocity by
   // `velocity_increment` over one step.
   void add_forcing(int c, Vec velocity_increment);
+  // Adds to component c's predictor an acceleration (a force per unit mass of fluid).
+  void add_acceleration(int c, Vec acceleration);
   void advance_outflow();
   void hold_mass_flux();
   void predict();

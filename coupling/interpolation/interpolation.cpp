@@ -60,8 +60,11 @@ std::vector<std::string> interpolation_names() {
 Vec3 wrap_into_grid(const flow::StaggeredGrid& grid, Vec3 x) {
   for (int d = 0; d < 3; ++d)
     if (grid.periodic(d)) {
+      // The image nearest the middle of this rank's cells: a particle that has just crossed the
+      // period (owned here until the next migration) is found beside them.
       const flow::Axis& a = grid.axis(d);
-      x(d) -= a.length() * std::floor((x(d) - a.lower()) / a.length());
+      const double middle = 0.5 * (a.face(grid.owned().begin[d]) + a.face(grid.owned().end[d]));
+      x(d) -= a.length() * std::round((x(d) - middle) / a.length());
     }
   return x;
 }

@@ -70,7 +70,7 @@ std::array<int, 2> usable_nodes(const flow::StaggeredGrid& grid, int c, int d);
 // Along d, the largest usable node index i of component c with node(c, d, i) <= x, but at most
 // the last usable node less one.
 int node_below(const flow::StaggeredGrid& grid, int c, int d, double x);
-// x brought into the box along periodic directions.
+// x moved by whole periods along periodic directions to its image nearest this rank's cells.
 Vec3 wrap_into_grid(const flow::StaggeredGrid& grid, Vec3 x);
 
 }  // namespace shapeflow::coupling

@@ -19,3 +19,8 @@ add_dependencies(test_cli_ibm shapeflow)
 shapeflow_test(test_cli_sweep LABELS regression SOURCES test_command_sweep.cpp ../core/shapes/mesh_fixtures.cpp)
 target_compile_definitions(test_cli_sweep PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
 add_dependencies(test_cli_sweep shapeflow)
+
+# Short channel flows, with particles on one rank and on two: regression, not under sanitizers.
+shapeflow_test(test_cli_channel LABELS regression SOURCES test_command_channel.cpp ../core/shapes/mesh_fixtures.cpp)
+target_compile_definitions(test_cli_channel PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
+add_dependencies(test_cli_channel shapeflow)

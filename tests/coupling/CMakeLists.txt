@@ -1,14 +1,16 @@
 shapeflow_test(test_coupling_unit LABELS unit RANKS 1 LIBRARIES shapeflow_coupling SOURCES
   interpolation/test_interpolation.cpp
   test_grid_fluid.cpp
-  test_momentum_source.cpp)
+  test_momentum_source.cpp
+  test_point_particle_coupling.cpp)
 
 shapeflow_test(test_coupling_forces LABELS unit LIBRARIES shapeflow_coupling SOURCES
   forces/test_correlation_loads.cpp
   forces/test_jeffery_loads.cpp
   test_particle_loads.cpp)
 
-# The same fluid sampling on one rank and split over two.
+# The same fluid sampling, reactions and coupled steps on one rank and split over two.
 shapeflow_test(test_coupling_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_coupling SOURCES
   test_grid_fluid.cpp
-  test_momentum_source.cpp)
+  test_momentum_source.cpp
+  test_point_particle_coupling.cpp)

@@ -2,12 +2,14 @@ shapeflow_test(test_flow_unit LABELS unit RANKS 1 LIBRARIES shapeflow_flow SOURC
   test_navier_stokes.cpp
   les/test_smagorinsky.cpp
   test_channel_statistics.cpp
+  test_channel_case.cpp
   test_field_output.cpp
   test_poisson_fft.cpp)
 
 shapeflow_test(test_flow_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_flow SOURCES
   test_navier_stokes_mpi.cpp
   test_channel_statistics.cpp
+  test_channel_case.cpp
   test_field_output.cpp
   test_poisson_fft.cpp)
 

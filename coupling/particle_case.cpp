@@ -1,0 +1,143 @@
+#include "coupling/particle_case.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "correlations/correlation.hpp"
+#include "coupling/forces/correlation_loads.hpp"
+#include "coupling/forces/jeffery_loads.hpp"
+
+namespace shapeflow::coupling {
+
+bool has_particles(const CaseFile& file) {
+  return !file.instances("types").empty();
+}
+
+void declare_coupled_particle_keys(Schema& s, const CaseFile& file) {
+  dem::declare_dem_keys(s, file, true);
+  s.string("coupling.mode")
+      .one_of(coupling_mode_names())
+      .by_default(std::string("one-way"))
+      .describe(
+          "one-way, two-way (the particles' reaction on the fluid) or four-way (and "
+          "particle collisions)");
+  s.string("coupling.interpolation")
+      .one_of(interpolation_names())
+      .by_default(std::string("triquadratic"))
+      .describe(
+          "fluid velocity, vorticity and pressure gradient at the particles (triquadratic: "
+          "the paper's eq 20)");
+  s.real("coupling.steps_per_response_time")
+      .at_least(1)
+      .by_default(20.0)
+      .describe(
+          "the fluid's loads are evaluated (and the DEM steps) at least this often per "
+          "Stokes response time of the particles (explicit drag: first order, a slip "
+          "velocity error of about half the inverse)");
+  for (const auto& t : file.instances("types")) {
+    const std::string p = "types." + t + ".";
+    s.string(p + "correlation")
+        .by_default(std::string("auto"))
+        .describe(
+            "C_D, C_L, C_T, C_R source: a built-in, a table file, or auto (the nearest "
+            "built-in for the shape)");
+    s.string(p + "torque")
+        .one_of({"correlation", "jeffery", "none"})
+        .by_default(std::string("correlation"))
+        .describe(
+            "hydrodynamic torque: the correlation's pitching and rotational torques, "
+            "Jeffery's (spheroids in Stokes flow), or none");
+  }
+}
+
+namespace {
+
+// The nearest built-in for a type's shape, or the named source.
+std::string correlation_source(const Case& c, const std::string& type) {
+  const std::string p = "types." + type + ".";
+  const std::string& named = c.string(p + "correlation");
+  if (named != "auto") return named;
+  const std::string& kind = c.string(p + "shape.kind");
+  if (kind == "sphere") return "clift-grace-weber";
+  if (kind == "spheroid") {
+    const double ar = c.real(p + "shape.aspect_ratio");
+    if (ar >= 1 && ar <= 3)
+      return std::abs(ar - 1.25) < std::abs(ar - 2.5) ? "zastawny2012/ellipsoid-ar1.25"
+                                                      : "zastawny2012/ellipsoid-ar2.5";
+    if (ar > 3) return fmt::format("holzer-sommerfeld2008/spheroid-ar{:g}", ar);
+  }
+  c.fail(p + "correlation", "no built-in correlation for a " + kind +
+                                "; name a table from `shapeflow fit` or a "
+                                "built-in (`shapeflow correlation list`)");
+}
+
+std::shared_ptr<const HydrodynamicModel> make_model(const Case& c, const std::string& type,
+                                                    const std::string& source,
+                                                    const dem::ParticleType& t,
+                                                    const FluidProperties& fluid) {
+  const std::string p = "types." + type + ".";
+  PointParticleShape shape;
+  shape.d_eq = std::cbrt(6 * t.mass / (pi * t.density));
+  std::shared_ptr<const correlations::Correlation> correlation;
+  try {
+    correlation = correlations::open_correlation(source);
+  } catch (const InputError& e) {
+    c.fail(p + "correlation", e.what());
+  }
+  const std::string& torque = c.string(p + "torque");
+  std::shared_ptr<const HydrodynamicModel> forces;
+  try {
+    forces = std::make_shared<CorrelationLoads>(correlation, shape, fluid, torque == "correlation");
+  } catch (const InputError& e) {
+    c.fail(p + "torque", e.what());
+  }
+  if (torque != "jeffery") return forces;
+  if (c.string(p + "shape.kind") != "spheroid")
+    c.fail(p + "torque", "Jeffery's torque is for spheroids");
+  return std::make_shared<JefferyLoads>(forces, shape.d_eq, c.real(p + "shape.aspect_ratio"),
+                                        fluid.viscosity);
+}
+
+}  // namespace
+
+CoupledParticles build_coupled_particles(const Case& c, const CaseFile& file, CoupledFlow& flow,
+                                         double fluid_density, double speed) {
+  const flow::StaggeredGrid& grid = flow.grid();
+  const CouplingMode mode = coupling_mode(c.string("coupling.mode"));
+  dem::DemEmbedding embedding;
+  std::array<std::vector<double>, 3> faces;
+  for (int d = 0; d < 3; ++d) {
+    embedding.domain.lower(d) = grid.axis(d).lower();
+    embedding.domain.upper(d) = grid.axis(d).upper();
+    embedding.domain.periodic[std::size_t(d)] = grid.periodic(d);
+    for (int i = 0; i <= grid.cells(d); ++i) faces[std::size_t(d)].push_back(grid.axis(d).face(i));
+  }
+  embedding.decomposition = [&](double) {
+    return dem::Decomposition::from_dmda(grid.comm(), grid.dm(), embedding.domain, faces);
+  };
+  embedding.particle_collisions = collides(mode);
+  embedding.time_step = flow.settings().time_step;
+  embedding.fluid_viscosity = flow.settings().viscosity * fluid_density;
+  embedding.speed = speed;
+  embedding.steps_per_response_time = c.real("coupling.steps_per_response_time");
+
+  CoupledParticles out;
+  out.dem = dem::build_dem(c, file, embedding);
+  const FluidProperties fluid{fluid_density, flow.settings().viscosity * fluid_density};
+  std::vector<std::shared_ptr<const HydrodynamicModel>> models;
+  const auto& types = out.dem.system->types();
+  for (std::size_t k = 0; k < types.size(); ++k) {
+    out.correlations.push_back(correlation_source(c, out.dem.type_names[k]));
+    models.push_back(
+        make_model(c, out.dem.type_names[k], out.correlations.back(), types[k], fluid));
+  }
+  out.coupling = std::make_unique<PointParticleCoupling>(
+      flow, *out.dem.system, std::move(models), mode,
+      make_interpolation(c.string("coupling.interpolation")), fluid_density,
+      out.dem.response_time / embedding.steps_per_response_time);
+  return out;
+}
+
+}  // namespace shapeflow::coupling

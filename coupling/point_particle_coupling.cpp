@@ -1,0 +1,99 @@
+#include "coupling/point_particle_coupling.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "coupling/grid_fluid.hpp"
+#include "coupling/particle_loads.hpp"
+
+namespace shapeflow::coupling {
+
+std::vector<std::string> coupling_mode_names() {
+  return {"one-way", "two-way", "four-way"};
+}
+
+CouplingMode coupling_mode(const std::string& name) {
+  if (name == "one-way") return CouplingMode::one_way;
+  if (name == "two-way") return CouplingMode::two_way;
+  if (name == "four-way") return CouplingMode::four_way;
+  throw InputError("unknown coupling \"" + name +
+                   "\"; the couplings are one-way, two-way, "
+                   "four-way");
+}
+
+bool collides(CouplingMode mode) {
+  return mode == CouplingMode::four_way;
+}
+
+void CoupledFlow::add_body_forcing() {
+  if (!source_) return;
+  for (int c = 0; c < 3; ++c) add_acceleration(c, source_->acceleration(c));
+}
+
+PointParticleCoupling::PointParticleCoupling(
+    CoupledFlow& flow, dem::DemSystem& dem,
+    std::vector<std::shared_ptr<const HydrodynamicModel>> models, CouplingMode mode,
+    InterpolationPtr scheme, double fluid_density, double load_interval)
+    : flow_(flow),
+      dem_(dem),
+      models_(std::move(models)),
+      mode_(mode),
+      scheme_(std::move(scheme)),
+      density_(fluid_density),
+      source_(flow.grid(), fluid_density) {
+  if (models_.size() != dem.types().size())
+    throw Error("point-particle coupling: one hydrodynamic model per particle type is needed");
+  for (const auto& m : models_) model_pointers_.push_back(m.get());
+  const double ratio = flow.settings().time_step / dem.settings().time_step;
+  sub_steps_ = int(std::lround(ratio));
+  if (sub_steps_ < 1 || std::abs(ratio - sub_steps_) > 1e-9 * ratio)
+    throw Error("point-particle coupling: the DEM's time step must divide the fluid's");
+  loads_every_ =
+      std::clamp(int(std::floor(load_interval / dem.settings().time_step)), 1, sub_steps_);
+  if (dem.settings().particle_collisions != collides(mode))
+    throw Error("point-particle coupling: the DEM's particle collisions must match the mode");
+  if (mode != CouplingMode::one_way) flow.set_source(&source_);
+}
+
+void PointParticleCoupling::set_loads(const GridFluid& fluid) {
+  set_hydrodynamic_loads(
+      dem_, model_pointers_, [&](const Vec3& x) { return fluid.at(x); }, counters_);
+}
+
+void PointParticleCoupling::step() {
+  const double started = MPI_Wtime();
+  double dem_seconds = 0;
+  const bool two_way = mode_ != CouplingMode::one_way;
+  Vec3 reaction = Vec3::Zero();
+  {
+    const GridFluid fluid(flow_, *scheme_, density_);  // the fluid at t^n, frozen over the step
+    if (two_way) source_.clear();
+    for (int s = 0; s < sub_steps_; ++s) {
+      if (s % loads_every_ == 0) set_loads(fluid);
+      if (two_way) {
+        const dem::Particles& p = dem_.particles;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+          const Vec3 share = p.external_force[i] / sub_steps_;
+          source_.add_reaction(*scheme_, p.position[i], share);
+          reaction -= share;
+        }
+      }
+      const double dem_started = MPI_Wtime();
+      dem_.step();
+      dem_seconds += MPI_Wtime() - dem_started;
+    }
+    if (two_way) source_.assemble();
+  }
+  MPI_Allreduce(MPI_IN_PLACE, reaction.data(), 3, MPI_DOUBLE, MPI_SUM, flow_.grid().comm());
+  last_reaction_ = reaction;
+  const double fluid_started = MPI_Wtime();
+  timings_.dem += dem_seconds;
+  timings_.coupling += fluid_started - started - dem_seconds;
+  flow_.step();
+  timings_.fluid += MPI_Wtime() - fluid_started;
+}
+
+}  // namespace shapeflow::coupling

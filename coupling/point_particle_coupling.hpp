@@ -1,0 +1,87 @@
+#pragma once
+// The Euler-Lagrange time loop of point particles in a resolved flow (the paper's section 5), one
+// fluid step at a time:
+//   1. the fluid at t^n (interpolated to the particles, coupling/grid_fluid.hpp) stays frozen
+//      over the step; the DEM takes its sub-steps (as short as its contacts need), the loads
+//      re-evaluated at the particles' current position and motion every `load_interval` (the
+//      drag is explicit: a quarter of the Stokes time resolves it) and held in between;
+//   2. two-way and four-way: the reactions, averaged over the sub-steps, are spread to the grid
+//      (coupling/momentum_source.hpp) as the source of the fluid's step;
+//   3. the fluid steps from t^n to t^(n+1).
+// One-way: the particles feel the fluid, not the other way round, and pass through each other;
+// two-way adds the reaction; four-way adds the particle-particle collisions of the DEM (walls
+// collide in every mode).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coupling/forces/hydrodynamic_model.hpp"
+#include "coupling/interpolation/interpolation.hpp"
+#include "coupling/momentum_source.hpp"
+#include "dem/system.hpp"
+#include "flow/navier_stokes.hpp"
+
+namespace shapeflow::coupling {
+
+enum class CouplingMode { one_way, two_way, four_way };
+CouplingMode coupling_mode(const std::string& name);  // "one-way", "two-way", "four-way"
+std::vector<std::string> coupling_mode_names();
+bool collides(CouplingMode mode);  // particle-particle collisions
+
+// The flow solver with the particles' momentum source in its predictor.
+class CoupledFlow final : public flow::NavierStokes {
+ public:
+  using NavierStokes::NavierStokes;
+  void set_source(const MomentumSource* source) { source_ = source; }
+
+ protected:
+  void add_body_forcing() override;
+
+ private:
+  const MomentumSource* source_ = nullptr;
+};
+
+struct CouplingTimings {  // wall-clock seconds on this rank, summed over the steps
+  double fluid = 0, coupling = 0, dem = 0;
+};
+
+class PointParticleCoupling {
+ public:
+  // `models[t]` for particle type t (nullptr: no fluid loads on that type). The DEM's time step
+  // must divide the fluid's.
+  PointParticleCoupling(CoupledFlow& flow, dem::DemSystem& dem,
+                        std::vector<std::shared_ptr<const HydrodynamicModel>> models,
+                        CouplingMode mode, InterpolationPtr scheme, double fluid_density,
+                        double load_interval);
+  // One fluid step (with its DEM sub-steps). Collective.
+  void step();
+
+  int sub_steps() const { return sub_steps_; }
+  int sub_steps_per_load() const { return loads_every_; }
+  CouplingMode mode() const { return mode_; }
+  const Interpolation& interpolation() const { return *scheme_; }
+  // Evaluations of the correlations outside their range, on this rank.
+  const correlations::RangeCounters& range_counters() const { return counters_; }
+  const CouplingTimings& timings() const { return timings_; }
+  // The total force the particles put into the fluid over the last step (two-way): minus the
+  // hydrodynamic force on them, summed over all ranks.
+  Vec3 last_reaction() const { return last_reaction_; }
+
+ private:
+  void set_loads(const class GridFluid& fluid);
+
+  CoupledFlow& flow_;
+  dem::DemSystem& dem_;
+  std::vector<std::shared_ptr<const HydrodynamicModel>> models_;
+  std::vector<const HydrodynamicModel*> model_pointers_;
+  CouplingMode mode_;
+  InterpolationPtr scheme_;
+  double density_;
+  int sub_steps_ = 1, loads_every_ = 1;
+  MomentumSource source_;
+  correlations::RangeCounters counters_;
+  CouplingTimings timings_;
+  Vec3 last_reaction_ = Vec3::Zero();
+};
+
+}  // namespace shapeflow::coupling

@@ -1,0 +1,207 @@
+// coupling/point_particle_coupling: the Euler-Lagrange time loop (issue 7). Two-way coupling
+// conserves the momentum of fluid and particles together to rounding (Newton's third law through
+// the whole loop: sub-steps, spreading, the fluid's step), on one rank and on two; a heavy sphere
+// released in a uniform stream relaxes as the drag law says, with the first-order error of the
+// explicit drag shrinking in proportion to the sub-step; one-way particles pass through each
+// other and four-way ones collide.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/shapes/primitives.hpp"
+#include "correlations/correlation.hpp"
+#include "coupling/forces/correlation_loads.hpp"
+#include "coupling/point_particle_coupling.hpp"
+
+namespace shapeflow::coupling {
+namespace {
+
+constexpr double rho_f = 1.2, nu = 1e-4;  // a viscous gas: particle Re about 1
+constexpr double d = 1e-3, rho_p = 1000;
+const dem::Material glass{
+    .youngs_modulus = 1e6, .poisson_ratio = 0.25, .restitution = 0.9, .friction = 0.3};
+
+flow::StaggeredGrid periodic_box(int n) {
+  return flow::StaggeredGrid(
+      MPI_COMM_WORLD,
+      {flow::Axis::uniform(0, 0.02, n, true), flow::Axis::uniform(0, 0.02, n, true),
+       flow::Axis::uniform(0, 0.02, n, true)},
+      flow::Boundaries::all_periodic());
+}
+
+dem::Domain box_of(const flow::StaggeredGrid& grid) {
+  dem::Domain domain;
+  for (int d = 0; d < 3; ++d) {
+    domain.lower(d) = grid.axis(d).lower();
+    domain.upper(d) = grid.axis(d).upper();
+    domain.periodic[std::size_t(d)] = true;
+  }
+  return domain;
+}
+
+// Spheres on every rank (the same, from one seed), each rank keeping those in its cells.
+std::unique_ptr<dem::DemSystem> spheres(const flow::StaggeredGrid& grid, double dt, bool collisions,
+                                        const std::vector<Vec3>& x, const std::vector<Vec3>& v) {
+  std::vector<dem::ParticleType> types{dem::make_particle_type("s", Sphere(d / 2), 1, rho_p, 0)};
+  dem::DemSettings settings;
+  settings.time_step = dt;
+  settings.particle_collisions = collisions;
+  const dem::Domain domain = box_of(grid);
+  auto s = std::make_unique<dem::DemSystem>(types, std::vector<dem::Material>{glass},
+                                            std::vector<dem::Wall>{}, domain,
+                                            dem::make_normal_model("hertz_damped"),
+                                            dem::make_rotation_integrator("seelen_2016"), settings);
+  for (std::size_t i = 0; i < x.size(); ++i) s->particles.add(std::int64_t(i), 0, x[i], v[i]);
+  std::array<std::vector<double>, 3> faces;
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i <= grid.cells(k); ++i) faces[std::size_t(k)].push_back(grid.axis(k).face(i));
+  s->distribute(dem::Decomposition::from_dmda(MPI_COMM_WORLD, grid.dm(), domain, faces));
+  s->particles.enable_external_loads();
+  s->initialise();
+  return s;
+}
+
+std::vector<std::shared_ptr<const HydrodynamicModel>> sphere_model(const std::string& source) {
+  return {std::make_shared<CorrelationLoads>(correlations::open_correlation(source),
+                                             PointParticleShape{.d_eq = d},
+                                             FluidProperties{rho_f, rho_f * nu}, false)};
+}
+
+Vec3 fluid_momentum(const flow::NavierStokes& flow) {
+  const flow::StaggeredGrid& g = flow.grid();
+  return rho_f * flow.mean_velocity() * g.axis(0).length() * g.axis(1).length() *
+         g.axis(2).length();
+}
+
+TEST(PointParticleCoupling, TwoWayConservesTheMomentumOfFluidAndParticles) {
+  const auto grid = periodic_box(12);
+  flow::FlowSettings settings;
+  settings.viscosity = nu;
+  settings.time_step = 2e-3;
+  // The explicit viscous term: no Krylov tolerance in the momentum balance, only rounding.
+  settings.viscous = flow::FlowSettings::Viscous::explicit_ab2;
+  CoupledFlow flow(grid, settings);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> u(0.001, 0.019), w(-0.1, 0.1);
+  std::vector<Vec3> x, v;
+  for (int n = 0; n < 40; ++n) {
+    x.emplace_back(u(random), u(random), u(random));
+    v.emplace_back(0.3 + w(random), w(random), w(random));
+  }
+  auto dem = spheres(grid, settings.time_step / 4, false, x, v);
+  PointParticleCoupling coupling(flow, *dem, sphere_model("schiller-naumann"),
+                                 CouplingMode::two_way, make_interpolation("triquadratic"), rho_f,
+                                 0.0);
+  ASSERT_EQ(coupling.sub_steps(), 4);
+  const Vec3 start = dem->energies().momentum + fluid_momentum(flow);
+  for (int n = 0; n < 20; ++n) coupling.step();
+  const Vec3 particles = dem->energies().momentum, fluid = fluid_momentum(flow);
+  const double drift = (particles + fluid - start).norm() / start.norm();
+  std::printf("the fluid took %.3g of the particles' momentum; fluid + particles drift %.2e\n",
+              fluid.x() / start.x(), drift);
+  EXPECT_GT(fluid.x(), 0.05 * start.x());  // the particles did push the fluid
+  EXPECT_LT(drift, 1e-12);                 // Newton's third law to rounding
+}
+
+// du/dt = (U - u) / tau (1 + 0.15 Re^0.687), Re = |U - u| d / nu: Schiller-Naumann's drag on a
+// sphere of Stokes time tau = rho_p d^2 / (18 rho_f nu), integrated by RK4 in fine steps.
+double schiller_naumann_velocity(double stream, double tau, double t) {
+  auto rate = [&](double u) {
+    const double re = std::abs(stream - u) * d / nu;
+    return (stream - u) / tau * (1 + 0.15 * std::pow(re, 0.687));
+  };
+  double u = 0;
+  const int n = 20000;
+  const double h = t / n;
+  for (int k = 0; k < n; ++k) {
+    const double k1 = rate(u), k2 = rate(u + h / 2 * k1), k3 = rate(u + h / 2 * k2),
+                 k4 = rate(u + h * k3);
+    u += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return u;
+}
+
+TEST(PointParticleCoupling, ReleasedSphereRelaxesToTheStreamAtFirstOrderInTheSubStep) {
+  const auto grid = periodic_box(8);
+  const double tau = rho_p * d * d / (18 * rho_f * nu);  // 0.463 s
+  const double stream = 0.05;                            // Re at most 0.5
+  flow::FlowSettings settings;
+  settings.viscosity = nu;
+  settings.time_step = tau / 5;
+  const double exact = schiller_naumann_velocity(stream, tau, tau);
+  std::vector<double> errors;
+  for (int sub : {2, 4, 8}) {  // 10, 20, 40 steps per Stokes time
+    CoupledFlow flow(grid, settings);
+    flow.set_velocity([&](const Vec3&) { return Vec3(stream, 0, 0); });  // uniform: it stays so
+    auto dem =
+        spheres(grid, settings.time_step / sub, false, {Vec3(0.01, 0.01, 0.01)}, {Vec3::Zero()});
+    PointParticleCoupling coupling(flow, *dem, sphere_model("schiller-naumann"),
+                                   CouplingMode::one_way, make_interpolation("triquadratic"), rho_f,
+                                   0.0);
+    for (int n = 0; n < 5; ++n) coupling.step();
+    const double velocity = dem->energies().momentum.x() / (rho_p * pi * d * d * d / 6);
+    errors.push_back(std::abs(velocity - exact) / stream);
+  }
+  const double order_1 = std::log2(errors[0] / errors[1]),
+               order_2 = std::log2(errors[1] / errors[2]);
+  std::printf(
+      "u(tau) against the drag law, 10 / 20 / 40 steps per tau: %.3g %.3g %.3g of U, "
+      "orders %.2f %.2f\n",
+      errors[0], errors[1], errors[2], order_1, order_2);
+  // Explicit Euler on the drag: error about (dt / 2 tau) e^-1 U, 0.01 U at 20 steps per tau.
+  EXPECT_NEAR(order_1, 1.0, 0.15);
+  EXPECT_NEAR(order_2, 1.0, 0.15);
+  EXPECT_LT(errors[2], 0.006);
+}
+
+TEST(PointParticleCoupling, OneWayParticlesPassThroughEachOtherAndFourWayOnesCollide) {
+  const auto grid = periodic_box(8);
+  flow::FlowSettings settings;
+  settings.viscosity = nu;
+  settings.time_step = 1e-3;
+  for (const bool collide : {false, true}) {
+    CoupledFlow flow(grid, settings);
+    // Two spheres 2 d apart closing at 0.2 m/s: they meet within 5 ms.
+    auto dem = spheres(grid, settings.time_step / 20, collide,
+                       {Vec3(0.009, 0.01, 0.01), Vec3(0.011, 0.01, 0.01)},
+                       {Vec3(0.1, 0, 0), Vec3(-0.1, 0, 0)});
+    PointParticleCoupling coupling(flow, *dem, {nullptr},
+                                   collide ? CouplingMode::four_way : CouplingMode::one_way,
+                                   make_interpolation("trilinear"), rho_f, 0.0);
+    for (int n = 0; n < 20; ++n) coupling.step();
+    double first_velocity = 0;
+    int owner = 0;
+    for (std::size_t i = 0; i < dem->particles.size(); ++i)
+      if (dem->particles.id[i] == 0) {
+        first_velocity = dem->particles.velocity[i].x();
+        owner = 1;
+      }
+    MPI_Allreduce(MPI_IN_PLACE, &first_velocity, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, &owner, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+    ASSERT_EQ(owner, 1);
+    if (collide)
+      EXPECT_LT(first_velocity, -0.05);  // rebounded (restitution 0.9)
+    else
+      EXPECT_DOUBLE_EQ(first_velocity, 0.1);  // untouched
+  }
+}
+
+TEST(PointParticleCoupling, RefusesADemStepThatDoesNotDivideTheFluidsOrAMismatchedMode) {
+  const auto grid = periodic_box(8);
+  flow::FlowSettings settings;
+  settings.viscosity = nu;
+  settings.time_step = 1e-3;
+  CoupledFlow flow(grid, settings);
+  auto uneven = spheres(grid, 0.3e-3, false, {}, {});
+  EXPECT_THROW(PointParticleCoupling(flow, *uneven, {nullptr}, CouplingMode::one_way,
+                                     make_interpolation("trilinear"), rho_f, 0.0),
+               Error);
+  auto colliding = spheres(grid, 0.5e-3, true, {}, {});
+  EXPECT_THROW(PointParticleCoupling(flow, *colliding, {nullptr}, CouplingMode::one_way,
+                                     make_interpolation("trilinear"), rho_f, 0.0),
+               Error);
+}
+
+}  // namespace
+}  // namespace shapeflow::coupling
