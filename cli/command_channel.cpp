@@ -173,12 +173,14 @@ int run_channel(const ChannelOptions& options) {
       dt * u_tau_scale * u_tau_scale / nu);
   if (particles)
     spdlog::info(
-        "{} particles, {} coupling, {} interpolation; {} DEM sub-steps per fluid step (a contact "
-        "in {:.0f}), the fluid's loads every {} (shortest Stokes time {:.3g} s)",
+        "{} particles, {} coupling, {} interpolation; {} DEM sub-steps per fluid step ({}), the "
+        "fluid's loads every {} (shortest Stokes time {:.3g} s)",
         dem->energies().particles, c.string("coupling.mode"),
         particles->coupling->interpolation().name(), particles->coupling->sub_steps(),
-        particles->dem.steps_per_contact, particles->coupling->sub_steps_per_load(),
-        particles->dem.response_time);
+        particles->dem.steps_per_contact < 1e100
+            ? fmt::format("a contact in {:.0f}", particles->dem.steps_per_contact)
+            : std::string("no soft contacts"),
+        particles->coupling->sub_steps_per_load(), particles->dem.response_time);
 
   std::ofstream history;
   if (Runtime::rank() == 0) {

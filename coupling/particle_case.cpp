@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "correlations/correlation.hpp"
 #include "coupling/forces/correlation_loads.hpp"
+#include "coupling/forces/forces_only.hpp"
 #include "coupling/forces/jeffery_loads.hpp"
 
 namespace shapeflow::coupling {
@@ -86,13 +87,15 @@ std::shared_ptr<const HydrodynamicModel> make_model(const Case& c, const std::st
   } catch (const InputError& e) {
     c.fail(p + "correlation", e.what());
   }
-  const std::string& torque = c.string(p + "torque");
+  std::string torque = c.string(p + "torque");
+  if (torque == "auto") torque = correlation->has_rotation() ? "correlation" : "pitching";
   std::shared_ptr<const HydrodynamicModel> forces;
   try {
     forces = std::make_shared<CorrelationLoads>(correlation, shape, fluid, torque == "correlation");
   } catch (const InputError& e) {
     c.fail(p + "torque", e.what());
   }
+  if (torque == "none") return std::make_shared<ForcesOnly>(forces);
   if (torque != "jeffery") return forces;
   if (c.string(p + "shape.kind") != "spheroid")
     c.fail(p + "torque", "Jeffery's torque is for spheroids");

@@ -6,8 +6,9 @@
 //                            built-in for the shape: Clift-Grace-Weber for spheres, Zastawny et
 //                            al. 2012 for spheroids of aspect ratio up to 3, else
 //                            Hoelzer-Sommerfeld at the spheroid's aspect ratio)
-//   types.NAME.torque        "correlation" (eqs 12 to 14), "jeffery" (Stokes-regime spheroids)
-//                            or "none"
+//   types.NAME.torque        "correlation" (eqs 12 to 14), "pitching" (eq 12 alone), "jeffery"
+//                            (Stokes-regime spheroids), "none", or "auto": correlation when the
+//                            source has C_R, else pitching
 #include <memory>
 #include <string>
 #include <vector>

@@ -14,6 +14,7 @@ add_library(shapeflow_dem
   decomposition.cpp
   particle_exchange.cpp
   system.cpp
+  hard_wall.cpp
   placement.cpp
   dem_case.cpp
   dem_output.cpp

@@ -54,6 +54,13 @@ void declare_dem_keys(Schema& s, const CaseFile& file, bool embedded) {
       .at_least(0)
       .by_default(0.0)
       .describe("largest expected impact speed for the time-step check (0: estimated)");
+  s.string("dem.wall_contacts")
+      .one_of({"soft", "hard"})
+      .by_default(std::string("soft"))
+      .describe(
+          "walls as soft contacts (the normal law and Mindlin's tangential spring), or as "
+          "instantaneous frictionless rebounds with the restitution (point particles: no "
+          "time step resolves them)");
   s.boolean("dem.force_time_step")
       .by_default(false)
       .describe("run even if a contact is resolved by fewer than 10 steps");
@@ -247,6 +254,8 @@ DemRun build_dem(const Case& c, const CaseFile& file,
       wall.velocity = velocity;
     }
     if (c.real(p + "remove_at") > 0) wall.removed_at = c.real(p + "remove_at");
+    if (wall.bounded() && c.string("dem.wall_contacts") == "hard")
+      c.fail(p + "extent", "hard walls (dem.wall_contacts = \"hard\") are unbounded planes");
     walls.push_back(wall);
   }
 
@@ -271,6 +280,7 @@ DemRun build_dem(const Case& c, const CaseFile& file,
     settings.particle_collisions = embedding->particle_collisions;
   }
   settings.gravity = c.vec3("dem.gravity");
+  settings.hard_walls = c.string("dem.wall_contacts") == "hard";
   settings.skin = c.real("dem.skin");
   run.system = std::make_unique<DemSystem>(
       types, materials, walls, domain, make_normal_model(c.string("dem.normal_model")),

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "dem/contact/normal_laws.hpp"
 #include "dem/contact/tangential_mindlin.hpp"
+#include "dem/hard_wall.hpp"
 
 namespace shapeflow::dem {
 
@@ -401,7 +402,7 @@ void DemSystem::compute_forces() {
       all_pairs(std::false_type{}, std::true_type{});
     else
       all_pairs(std::false_type{}, std::false_type{});
-    wall_contacts(law, tally);
+    if (!settings_.hard_walls) wall_contacts(law, tally);
   });
   elastic_ = tally.elastic;
   contact_halves_ = tally.contacts;
@@ -476,6 +477,12 @@ void DemSystem::integrate() {
       particles.orientation[p] = s.orientation;
       particles.omega_body[p] = s.omega_body;
     }
+    if (settings_.hard_walls)
+      for (const Wall& w : walls_)
+        if (w.present(time_))
+          rebound_from(w, t, pair(t.material, w.material).restitution,
+                       {particles.position[p], particles.velocity[p], particles.orientation[p],
+                        particles.omega_body[p]});
     all_inside &= inside(particles.position[p], type);
   }
   if (!all_inside)
@@ -661,10 +668,12 @@ double DemSystem::steps_per_contact(double speed) const {
     shortest = std::min(shortest, normal_->contact_duration(c, mass, pp.restitution, speed));
   };
   for (const auto& a : types_) {
-    for (const auto& b : types_)
-      check(a, effective(a.smallest_radius, b.smallest_radius), effective(a.mass, b.mass),
-            b.material);
-    for (const auto& w : walls_) check(a, a.smallest_radius, a.mass, w.material);
+    if (settings_.particle_collisions)
+      for (const auto& b : types_)
+        check(a, effective(a.smallest_radius, b.smallest_radius), effective(a.mass, b.mass),
+              b.material);
+    if (!settings_.hard_walls)
+      for (const auto& w : walls_) check(a, a.smallest_radius, a.mass, w.material);
   }
   return shortest / settings_.time_step;
 }
@@ -672,6 +681,7 @@ double DemSystem::steps_per_contact(double speed) const {
 // Rayleigh time T_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766) of the smallest sub-sphere.
 double DemSystem::steps_per_rayleigh_time() const {
   double shortest = 1e300;
+  if (!settings_.particle_collisions && settings_.hard_walls) return shortest;  // no contacts
   for (std::size_t k = 0; k < types_.size(); ++k) {
     const Material& m = materials_[types_[k].material];
     shortest = std::min(shortest, pi * types_[k].smallest_radius *

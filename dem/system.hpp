@@ -30,6 +30,8 @@ struct DemSettings {
   // Contacts between particles (off: only walls; point-particle runs in one- and two-way
   // coupling, where particles pass through each other).
   bool particle_collisions = true;
+  // Walls as instantaneous frictionless rebounds (dem/hard_wall.hpp) instead of soft contacts.
+  bool hard_walls = false;
 };
 
 struct Energies {  // over all ranks

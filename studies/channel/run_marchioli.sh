@@ -20,7 +20,7 @@ if [ ! -f "$out/flow/summary.json" ]; then
   flow_end=4.0
   [ "$mode" = short ] && flow_end=1.0
   "$bin" channel "$here/channel150.toml" -o "$out/flow" --set run.end_time=$flow_end \
-    --set run.statistics_start=$(echo "$flow_end / 2" | bc -l)
+    --set run.statistics_start=$(awk "BEGIN { print $flow_end / 2 }")
 fi
 start=$out/flow/checkpoint.h5
 count=20000

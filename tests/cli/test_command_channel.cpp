@@ -143,13 +143,23 @@ TEST_F(ChannelCommand, ParticlesGiveTheSameAnswerOnOneRankAndOnTwo) {
   for (const std::string mode : {"one-way", "two-way"}) {
     const std::string c = write_case(channel + with_mode(particles, mode), mode + ".toml");
     const auto one = dir / (mode + "-1"), two = dir / (mode + "-2");
-    const auto r1 = test::run("channel " + c + " -o " + one.string());
+    // One-way with hard walls (rebounds), two-way with soft wall contacts (DEM sub-steps).
+    const std::string walls = mode == "one-way" ? " --set dem.wall_contacts=hard" : "";
+    const auto r1 = test::run("channel " + c + " -o " + one.string() + walls);
     ASSERT_EQ(r1.exit_code, 0) << r1.output;
-    const auto r2 = test::run_on(2, "channel " + c + " -o " + two.string());
+    const auto r2 = test::run_on(2, "channel " + c + " -o " + two.string() + walls);
     ASSERT_EQ(r2.exit_code, 0) << r2.output;
     const auto s1 = summary(one), s2 = summary(two);
     EXPECT_EQ(s1["particles"]["count"], 150);
     EXPECT_EQ(s2["particles"]["count"], 150);
+    if (mode == "one-way") {
+      // Only the Stokes time asks for sub-steps: 20 per response time.
+      const double dt = s1["time_step"].get<double>();
+      const double tau = s1["particles"]["response_time"].get<double>();
+      EXPECT_EQ(s1["particles"]["sub_steps"].get<int>(), int(std::ceil(dt / (tau / 20))));
+    } else {
+      EXPECT_GT(s1["particles"]["sub_steps"].get<int>(), 1);
+    }
     // The Krylov and FFT solves sum in another order on two ranks: agreement to rounding of
     // the solver tolerance, not bits.
     const double u1 = s1["bulk_velocity"].get<double>(), u2 = s2["bulk_velocity"].get<double>();

@@ -7,6 +7,7 @@ shapeflow_test(test_coupling_unit LABELS unit RANKS 1 LIBRARIES shapeflow_coupli
 shapeflow_test(test_coupling_forces LABELS unit LIBRARIES shapeflow_coupling SOURCES
   forces/test_correlation_loads.cpp
   forces/test_jeffery_loads.cpp
+  forces/test_forces_only.cpp
   test_particle_loads.cpp)
 
 # The same fluid sampling, reactions and coupled steps on one rank and split over two.
