@@ -63,6 +63,7 @@ demo: build
 	$(PYTHON) studies/ibm/plot_wake.py $(BUILD)/studies/ibm/spheroid_re50 \
 	  $(BUILD)/studies/ibm/spheroid_re50/wake.png
 	bash studies/correlations/run_demo.sh $(BUILD) $(PYTHON)
+	bash studies/channel/run_demo.sh $(BUILD) $(PYTHON)
 
 format: deps
 	clang-format -i $(SOURCES)

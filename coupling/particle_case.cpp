@@ -35,8 +35,8 @@ void declare_coupled_particle_keys(Schema& s, const CaseFile& file) {
       .by_default(20.0)
       .describe(
           "the fluid's loads are evaluated (and the DEM steps) at least this often per "
-          "Stokes response time of the particles (explicit drag: first order, a slip "
-          "velocity error of about half the inverse)");
+          "Stokes response time of the particles (explicit drag, first order: a relaxing "
+          "velocity is off by about 0.2 / this, 1% at 20)");
   for (const auto& t : file.instances("types")) {
     const std::string p = "types." + t + ".";
     s.string(p + "correlation")
@@ -45,11 +45,12 @@ void declare_coupled_particle_keys(Schema& s, const CaseFile& file) {
             "C_D, C_L, C_T, C_R source: a built-in, a table file, or auto (the nearest "
             "built-in for the shape)");
     s.string(p + "torque")
-        .one_of({"correlation", "jeffery", "none"})
-        .by_default(std::string("correlation"))
+        .one_of({"auto", "correlation", "pitching", "jeffery", "none"})
+        .by_default(std::string("auto"))
         .describe(
-            "hydrodynamic torque: the correlation's pitching and rotational torques, "
-            "Jeffery's (spheroids in Stokes flow), or none");
+            "hydrodynamic torque: the correlation's pitching and rotational torques, its "
+            "pitching torque alone, Jeffery's (spheroids in Stokes flow), or none; auto: "
+            "correlation when the source has C_R, else pitching");
   }
 }
 
