@@ -160,7 +160,7 @@ int run_channel(const ChannelOptions& options) {
   spdlog::info(
       "channel {:.4g} x {:.4g} x {:.4g} m, {} x {} x {} = {} cells, {} ({}), {}; expected "
       "Re_tau {:.0f}: dx+ {:.1f}, dz+ {:.1f}, first dy+ {:.2f}, centre dy+ {:.1f}; dt = {:.4g} s "
-      "(dt+ {:.3f})",
+      "(dt+ {:.3f}), viscous term {} (viscous number {:.3f})",
       grid.axis(0).length(), grid.axis(1).length(), grid.axis(2).length(), grid.cells(0),
       grid.cells(1), grid.cells(2), grid.cell_count(),
       ch.settings.subgrid.model == "none" ? "DNS" : "LES", ch.settings.subgrid.model,
@@ -170,7 +170,10 @@ int run_channel(const ChannelOptions& options) {
       u_tau_scale * h / nu, grid.axis(0).width(0) * u_tau_scale / nu,
       grid.axis(2).width(0) * u_tau_scale / nu, first_dy * u_tau_scale / nu,
       grid.axis(1).width(grid.cells(1) / 2) * u_tau_scale / nu, dt,
-      dt * u_tau_scale * u_tau_scale / nu);
+      dt * u_tau_scale * u_tau_scale / nu,
+      ch.settings.viscous == flow::FlowSettings::Viscous::explicit_ab2 ? "explicit"
+                                                                       : "Crank-Nicolson",
+      flow.viscous_number());
   if (particles)
     spdlog::info(
         "{} particles, {} coupling, {} interpolation; {} DEM sub-steps per fluid step ({}), the "
@@ -274,6 +277,8 @@ int run_channel(const ChannelOptions& options) {
   summary["provenance"] = provenance("channel", options.common.case_file);
   summary["mode"] = ch.settings.subgrid.model == "none" ? "DNS" : "LES";
   summary["subgrid_model"] = ch.settings.subgrid.model;
+  summary["viscous_term"] =
+      ch.settings.viscous == flow::FlowSettings::Viscous::explicit_ab2 ? "explicit" : "implicit";
   summary["drive"] = ch.bulk_velocity > 0 ? "mass_flux" : "pressure_gradient";
   summary["cells"] = {grid.cells(0), grid.cells(1), grid.cells(2)};
   summary["half_height"] = h;

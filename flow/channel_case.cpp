@@ -51,6 +51,13 @@ void declare_channel_keys(Schema& s) {
       .positive()
       .by_default(25.0)
       .describe("A+ of the Van Driest damping, eq 18");
+  s.string("flow.viscous_term")
+      .one_of({"auto", "implicit", "explicit"})
+      .by_default(std::string("auto"))
+      .describe(
+          "the viscous term by Crank-Nicolson (three Krylov solves a step) or explicitly "
+          "with convection (AB2: none, stable to a viscous number of 1/4); auto: explicit "
+          "when the time step's viscous number is at most 0.2");
   s.real("flow.initial_perturbation")
       .at_least(0)
       .at_most(1)
@@ -143,6 +150,20 @@ ChannelSetup build_channel(const Case& c, MPI_Comm comm) {
                       0.15 * ub / ch.grid->axis(2).smallest_width();
   s.time_step =
       c.real("run.time_step") > 0 ? c.real("run.time_step") : c.real("run.courant") / rate;
+  // The viscous number dt nu sum_d 1/h_d^2 at the smallest cells (NavierStokes::viscous_number).
+  double inverse_squares = 0;
+  for (int d = 0; d < 3; ++d) inverse_squares += 1 / std::pow(ch.grid->axis(d).smallest_width(), 2);
+  const double viscous_number = s.time_step * s.viscosity * inverse_squares;
+  const std::string& viscous = c.string("flow.viscous_term");
+  const bool explicit_viscous =
+      viscous == "explicit" || (viscous == "auto" && viscous_number <= 0.2);
+  if (explicit_viscous && viscous_number > 0.25)
+    c.fail("flow.viscous_term",
+           fmt::format("the explicit viscous term needs a viscous number of at most 1/4; the "
+                       "time step {:.3g} s gives {:.3g}",
+                       s.time_step, viscous_number));
+  s.viscous = explicit_viscous ? FlowSettings::Viscous::explicit_ab2
+                               : FlowSettings::Viscous::crank_nicolson;
   ch.end_time = c.real("run.end_time");
   ch.statistics_start = c.real("run.statistics_start");
   if (ch.statistics_start >= ch.end_time)

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The channel of Marchioli et al. 2008 with spheres of St+ = 1, 5, 25 and fibres of aspect ratio 5
 # at St+ = 5, one-way coupled, all released into the same developed single-phase flow; then the
-# plots. Usage: bash studies/channel/run_marchioli.sh BUILD_DIR PYTHON [short]
-# "short" runs 2,000 particles for 0.2 s (a first look in minutes); the full version is hours.
+# plots. Usage: bash studies/channel/run_marchioli.sh BUILD_DIR PYTHON [short|full] [PARTICLES]
+# "short" runs 2,000 particles for 0.2 s (a first look in minutes); "full" 20,000 (or PARTICLES)
+# for 1 s after 4 s of single-phase flow: about an hour on one core for 10,000.
 set -euo pipefail
 build=${1:-build}
 python=${2:-python3}
@@ -23,8 +24,8 @@ if [ ! -f "$out/flow/summary.json" ]; then
     --set run.statistics_start=$(awk "BEGIN { print $flow_end / 2 }")
 fi
 start=$out/flow/checkpoint.h5
-count=20000
-[ "$mode" = short ] && count=2000
+count=${4:-20000}
+[ "$mode" = short ] && count=${4:-2000}
 for st in 1:20.4e-6 5:45.6e-6 25:102e-6; do
   name=spheres_st${st%%:*}
   [ -f "$out/$name/summary.json" ] && continue
