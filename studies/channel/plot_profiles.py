@@ -14,15 +14,11 @@ import os
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-MKM = os.path.join(HERE, "..", "..", "..", "shared", "reference", "mkm-chan180")
+MKM = os.path.join(HERE, "reference", "mkm-chan180")  # verbatim copies, see SOURCES.md there
 
 
 def mkm(name):
-    for folder in (MKM, "/work/shared/reference/mkm-chan180"):
-        path = os.path.join(folder, name)
-        if os.path.exists(path):
-            return np.loadtxt(path, comments="#")
-    raise FileNotFoundError(name)
+    return np.loadtxt(os.path.join(MKM, name), comments="#")
 
 
 def read_profiles(run):

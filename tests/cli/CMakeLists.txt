@@ -24,3 +24,9 @@ add_dependencies(test_cli_sweep shapeflow)
 shapeflow_test(test_cli_channel LABELS regression SOURCES test_command_channel.cpp ../core/shapes/mesh_fixtures.cpp)
 target_compile_definitions(test_cli_channel PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
 add_dependencies(test_cli_channel shapeflow)
+
+# The LES of the channel against MKM (an hour on two ranks): make validate.
+shapeflow_test(test_channel_les_validation LABELS validation TIMEOUT 10800 SOURCES
+  test_channel_les_validation.cpp ../core/shapes/mesh_fixtures.cpp)
+target_compile_definitions(test_channel_les_validation PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
+add_dependencies(test_channel_les_validation shapeflow)
