@@ -107,6 +107,40 @@ void read_channel_checkpoint(const std::filesystem::path& file, flow::NavierStok
   }
 }
 
+// statistics.h5: the fluid's profile (/fluid: y, U, V, W, <u'u'>, <v'v'>, <w'w'>, <u'v'>) and
+// the particles' (/particles: wall distance, C/C0, mean u v w, rms u v w, |cos| x y z, particles
+// per sample), in SI units, with the wall units' scales as attributes. Collective.
+void write_statistics_h5(const std::filesystem::path& path, const flow::ChannelProfile& fluid,
+                         const coupling::ParticleProfile* particles, double viscosity,
+                         double friction_velocity, long samples) {
+  Hdf5Writer h5(path, PETSC_COMM_WORLD);
+  h5.attribute("viscosity", viscosity);
+  h5.attribute("friction_velocity", friction_velocity);
+  h5.attribute("samples", double(samples));
+  std::vector<double> rows;
+  if (Runtime::rank() == 0)
+    for (std::size_t j = 0; j < fluid.y.size(); ++j)
+      rows.insert(rows.end(), {fluid.y[j], fluid.u[j], fluid.v[j], fluid.w[j], fluid.uu[j],
+                               fluid.vv[j], fluid.ww[j], fluid.uv[j]});
+  h5.write_rows("/fluid", rows, 8);
+  h5.attribute("fluid/columns", "y, U, V, W, uu, vv, ww, uv (m, m/s, m^2/s^2)");
+  if (particles) {
+    rows.clear();
+    const coupling::ParticleProfile& p = *particles;
+    if (Runtime::rank() == 0)
+      for (std::size_t b = 0; b < p.wall_distance.size(); ++b)
+        rows.insert(rows.end(), {p.wall_distance[b], p.concentration[b], p.velocity[b].x(),
+                                 p.velocity[b].y(), p.velocity[b].z(), p.rms[b].x(), p.rms[b].y(),
+                                 p.rms[b].z(), p.direction_cosine[b].x(), p.direction_cosine[b].y(),
+                                 p.direction_cosine[b].z(), p.count[b]});
+    h5.write_rows("/particles", rows, 12);
+    h5.attribute("particles/columns",
+                 "wall distance, C/C0, u, v, w, u_rms, v_rms, w_rms, |cos x|, |cos y|, |cos z|, "
+                 "particles per sample");
+  }
+  h5.close();
+}
+
 int run_channel(const ChannelOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const CaseFile file = CaseFile::load(options.common.case_file, options.common.overrides);
@@ -261,6 +295,11 @@ int run_channel(const ChannelOptions& options) {
   }
   fluid_statistics.write_csv(dir / "profiles.csv", nu, u_tau_mean);
   if (particle_stats) particle_stats->write_csv(dir / "particles.csv", nu, u_tau_mean);
+  std::optional<coupling::ParticleProfile> particle_profile;
+  if (particle_stats) particle_profile = particle_stats->profile();
+  write_statistics_h5(dir / "statistics.h5", profile,
+                      particle_profile ? &*particle_profile : nullptr, nu, u_tau_mean,
+                      fluid_statistics.samples());
 
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -304,7 +343,7 @@ int run_channel(const ChannelOptions& options) {
       double(grid.cell_count()) * double(flow.step_count() - first) / std::max(wall, 1e-9);
   const flow::StepTimings& t = flow.timings();
   summary["timings"] = {{"momentum", t.momentum}, {"poisson", t.poisson}, {"other", t.other}};
-  std::vector<std::string> files{"history.csv", "profiles.csv", "checkpoint.h5"};
+  std::vector<std::string> files{"history.csv", "profiles.csv", "statistics.h5", "checkpoint.h5"};
   if (particles) {
     const coupling::PointParticleCoupling& pc = *particles->coupling;
     const auto& counters = pc.range_counters();

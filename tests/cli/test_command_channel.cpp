@@ -114,6 +114,7 @@ TEST_F(ChannelCommand, LesRunWritesHistoryProfilesAndSummary) {
   for (const auto& row : profile) EXPECT_GT(row[2], 0);
   EXPECT_GE(rows(out / "history.csv").size(), std::size_t(steps / 10));
   EXPECT_TRUE(std::filesystem::exists(out / "checkpoint.h5"));
+  EXPECT_TRUE(std::filesystem::exists(out / "statistics.h5"));
 }
 
 TEST_F(ChannelCommand, RestartContinuesBitForBit) {
