@@ -186,11 +186,9 @@ int run_channel(const ChannelOptions& options) {
   const auto dir = prepare_output_dir(options.common);
 
   const double first_dy = grid.axis(1).width(0);
-  const double u_tau_scale =
-      ch.friction_velocity > 0
-          ? ch.friction_velocity
-          : std::sqrt(0.073 / 2 * std::pow(2 * h * ch.bulk_velocity / nu, -0.25)) *
-                ch.bulk_velocity;
+  const double u_tau_scale = ch.friction_velocity > 0
+                                 ? ch.friction_velocity
+                                 : flow::dean_friction_velocity(ch.bulk_velocity, h, nu);
   spdlog::info(
       "channel {:.4g} x {:.4g} x {:.4g} m, {} x {} x {} = {} cells, {} ({}), {}; expected "
       "Re_tau {:.0f}: dx+ {:.1f}, dz+ {:.1f}, first dy+ {:.2f}, centre dy+ {:.1f}; dt = {:.4g} s "

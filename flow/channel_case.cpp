@@ -94,6 +94,10 @@ double dean_bulk_velocity(double u_tau, double h, double nu) {
   return re_bulk * nu / (2 * h);
 }
 
+double dean_friction_velocity(double u_b, double h, double nu) {
+  return std::sqrt(0.073 / 2 * std::pow(2 * h * u_b / nu, -0.25)) * u_b;
+}
+
 ChannelSetup build_channel(const Case& c, MPI_Comm comm) {
   ChannelSetup ch;
   ch.half_height = c.real("channel.half_height");

@@ -36,6 +36,8 @@ ChannelSetup build_channel(const Case& c, MPI_Comm comm);
 // U_b = Re_b nu / (2 h). The estimate from which the time step and the initial profile are set
 // when only the pressure gradient is given (at Re_tau = 180: U_b = 15.4 u_tau; MKM 15.7).
 double dean_bulk_velocity(double friction_velocity, double half_height, double viscosity);
+// The same law the other way: u_tau = sqrt(C_f / 2) U_b at the bulk velocity U_b.
+double dean_friction_velocity(double bulk_velocity, double half_height, double viscosity);
 
 // The initial field: U(y) = (8/7) U_b (d/h)^(1/7) (the 1/7 power law, of bulk velocity U_b; d
 // the distance to the nearer wall), plus streamwise vortices v = dpsi/dz, w = -dpsi/dy of a

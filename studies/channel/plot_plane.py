@@ -61,7 +61,8 @@ def main():
         shown = int(near.sum())
     ax.set(xlabel="x+", ylabel="z+", aspect="equal",
            title=f"u+ at y+ = {yc[j] * u_tau / nu:.1f}, {shown} particles within y+ "
-                 f"{args.y_plus:g} +- {args.band:g} (t = {summary['time']:.3g} s)")
+                 f"{args.y_plus:g} +- {args.band:g}, axes drawn {2 * length:g} wall units long "
+                 f"(t = {summary['time']:.3g} s)")
     fig.tight_layout()
     fig.savefig(args.output, dpi=130)
     print("wrote", args.output)

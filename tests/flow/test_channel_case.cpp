@@ -17,6 +17,8 @@ TEST(ChannelCase, DeanBulkVelocityMatchesTheDnsAtReTau180) {
   const double u_b = dean_bulk_velocity(1.0, 1.0, 1.0 / 178.12);
   std::printf("Dean: U_b = %.3f u_tau at Re_tau 178.12 (DNS 15.72)\n", u_b);
   EXPECT_NEAR(u_b, 15.72, 0.03 * 15.72);
+  // The inverse gives the friction velocity back.
+  EXPECT_NEAR(dean_friction_velocity(u_b, 1.0, 1.0 / 178.12), 1.0, 1e-12);
 }
 
 TEST(ChannelCase, TurbulentStartHasTheBulkVelocityAndNoNetCrossFlow) {
