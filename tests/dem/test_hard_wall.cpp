@@ -72,8 +72,8 @@ TEST(HardWall, TiltedClumpConservesEnergyAndAngularMomentumAboutTheContact) {
   const Vec3 x_before = x;
   ASSERT_TRUE(rebound_from(floor_wall, t, 1.0, {x, v, q, omega_body}));
   const double after = energy(v, omega_body);
-  std::printf("energy %.6e -> %.6e J (%.1e); the centre's normal velocity -1 -> %.4f m/s\n", before, after,
-              after / before - 1, v.z());
+  std::printf("energy %.6e -> %.6e J (%.1e); the centre's normal velocity -1 -> %.4f m/s\n", before,
+              after, after / before - 1, v.z());
   EXPECT_NEAR(after, before, 1e-12 * before);
   // About the contact point, with the centre where it was hit (the push-out is a shift of the
   // position, not of the motion): the impulse has no moment there.
