@@ -67,7 +67,6 @@ void PointParticleCoupling::step() {
   const double started = MPI_Wtime();
   double dem_seconds = 0;
   const bool two_way = mode_ != CouplingMode::one_way;
-  Vec3 reaction = Vec3::Zero();
   {
     const GridFluid fluid(flow_, *scheme_, density_);  // the fluid at t^n, frozen over the step
     if (two_way) source_.clear();
@@ -76,9 +75,7 @@ void PointParticleCoupling::step() {
       if (two_way) {
         const dem::Particles& p = dem_.particles;
         for (std::size_t i = 0; i < p.size(); ++i) {
-          const Vec3 share = p.external_force[i] / sub_steps_;
-          source_.add_reaction(*scheme_, p.position[i], share);
-          reaction -= share;
+          source_.add_reaction(*scheme_, p.position[i], p.external_force[i] / sub_steps_);
         }
       }
       const double dem_started = MPI_Wtime();
@@ -87,8 +84,6 @@ void PointParticleCoupling::step() {
     }
     if (two_way) source_.assemble();
   }
-  MPI_Allreduce(MPI_IN_PLACE, reaction.data(), 3, MPI_DOUBLE, MPI_SUM, flow_.grid().comm());
-  last_reaction_ = reaction;
   const double fluid_started = MPI_Wtime();
   timings_.dem += dem_seconds;
   timings_.coupling += fluid_started - started - dem_seconds;

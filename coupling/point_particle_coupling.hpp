@@ -63,9 +63,6 @@ class PointParticleCoupling {
   // Evaluations of the correlations outside their range, on this rank.
   const correlations::RangeCounters& range_counters() const { return counters_; }
   const CouplingTimings& timings() const { return timings_; }
-  // The total force the particles put into the fluid over the last step (two-way): minus the
-  // hydrodynamic force on them, summed over all ranks.
-  Vec3 last_reaction() const { return last_reaction_; }
 
  private:
   void set_loads(const class GridFluid& fluid);
@@ -81,7 +78,6 @@ class PointParticleCoupling {
   MomentumSource source_;
   correlations::RangeCounters counters_;
   CouplingTimings timings_;
-  Vec3 last_reaction_ = Vec3::Zero();
 };
 
 }  // namespace shapeflow::coupling
