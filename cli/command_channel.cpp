@@ -4,6 +4,7 @@
 // statistics in wall units), particles.csv (the particles' statistics against y+), field and
 // particle snapshots, checkpoint.h5 (and particles_checkpoint.h5) and summary.json.
 #include <fmt/format.h>
+#include <mpi.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -354,6 +355,12 @@ int run_channel(const ChannelOptions& options) {
                             {"response_time", particles->dem.response_time},
                             {"below_range", counters.below},
                             {"above_range_clamped", counters.above}};
+    if (dem->settings().hard_particle_collisions && dem->settings().particle_collisions) {
+      // Each rank holds half of a collision with another rank's particle.
+      double collisions = dem->hard_collisions();
+      MPI_Allreduce(MPI_IN_PLACE, &collisions, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+      summary["particles"]["hard_collisions"] = collisions;
+    }
     summary["timings"]["fluid"] = pc.timings().fluid;
     summary["timings"]["coupling"] = pc.timings().coupling;
     summary["timings"]["dem"] = pc.timings().dem;

@@ -14,7 +14,9 @@ add_library(shapeflow_dem
   decomposition.cpp
   particle_exchange.cpp
   system.cpp
+  rigid_impulse.cpp
   hard_wall.cpp
+  hard_collision.cpp
   placement.cpp
   dem_case.cpp
   dem_output.cpp

@@ -61,6 +61,13 @@ void declare_dem_keys(Schema& s, const CaseFile& file, bool embedded) {
           "walls as soft contacts (the normal law and Mindlin's tangential spring), or as "
           "instantaneous frictionless rebounds with the restitution (point particles: no "
           "time step resolves them)");
+  s.string("dem.particle_contacts")
+      .one_of({"soft", "hard"})
+      .by_default(std::string("soft"))
+      .describe(
+          "collisions between particles as soft contacts (the normal law and Mindlin's "
+          "tangential spring), or as instantaneous frictionless impulses detected a step ahead "
+          "(dilute point particles: no time step resolves them)");
   s.boolean("dem.force_time_step")
       .by_default(false)
       .describe("run even if a contact is resolved by fewer than 10 steps");
@@ -281,7 +288,18 @@ DemRun build_dem(const Case& c, const CaseFile& file,
   }
   settings.gravity = c.vec3("dem.gravity");
   settings.hard_walls = c.string("dem.wall_contacts") == "hard";
+  settings.hard_particle_collisions = c.string("dem.particle_contacts") == "hard";
   settings.skin = c.real("dem.skin");
+  if (settings.hard_particle_collisions && settings.particle_collisions && settings.skin == 0) {
+    // Hard collisions look a step ahead: a skin of four steps' travel at twice the expected
+    // speed leaves a rebuild every step or two at worst (the run stops if a particle outruns it).
+    const double g = settings.gravity.norm();
+    const double drop =
+        g > 0 ? std::abs((domain.upper - domain.lower).dot(settings.gravity / g)) : 0;
+    const double speed = std::max({c.real("dem.impact_speed"), std::sqrt(2 * g * drop), 0.1,
+                                   embedding ? embedding->speed : 0.0});
+    settings.skin = 4 * speed * settings.time_step;
+  }
   run.system = std::make_unique<DemSystem>(
       types, materials, walls, domain, make_normal_model(c.string("dem.normal_model")),
       make_rotation_integrator(c.string("dem.integrator")), settings);

@@ -1,5 +1,7 @@
 #include "dem/hard_wall.hpp"
 
+#include "dem/rigid_impulse.hpp"
+
 namespace shapeflow::dem {
 
 bool rebound_from(const Wall& wall, const ParticleType& type, double restitution, RigidState s) {
@@ -17,22 +19,12 @@ bool rebound_from(const Wall& wall, const ParticleType& type, double restitution
   }
   if (overlap <= 0) return false;
   s.position += overlap * n;
-  auto world_inverse_inertia = [&](const Vec3& torque) -> Vec3 {
-    if (type.is_sphere) return torque.cwiseProduct(type.inverse_inertia);
-    return s.orientation *
-           (s.orientation.conjugate() * torque).cwiseProduct(type.inverse_inertia).eval();
-  };
   const Vec3 omega = type.is_sphere ? s.omega_body : Vec3(s.orientation * s.omega_body);
   const double approach = (s.velocity + omega.cross(arm) - wall.velocity).dot(n);
   if (approach >= 0) return true;  // moved out, already leaving
-  const double reduced = type.inverse_mass + world_inverse_inertia(arm.cross(n)).cross(arm).dot(n);
-  const double impulse = -(1 + restitution) * approach / reduced;
-  s.velocity += impulse * type.inverse_mass * n;
-  const Vec3 spin = world_inverse_inertia(arm.cross(impulse * n));
-  if (type.is_sphere)
-    s.omega_body += spin;
-  else
-    s.omega_body += s.orientation.conjugate() * spin;
+  const double impulse =
+      restitution_impulse(approach, restitution, inverse_mass_along(type, s.orientation, arm, n));
+  apply_impulse(type, s.orientation, arm, impulse * n, s.velocity, s.omega_body);
   return true;
 }
 

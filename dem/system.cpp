@@ -381,16 +381,28 @@ void DemSystem::compute_forces() {
   if (exchange_ && ghosts_current_) exchange_->append_ghosts(particles);
   refresh_particles();
   const double half_skin = 0.5 * neighbours_.skin();
-  if (any_rank(largest_displacement2_ > half_skin * half_skin || walls_moved())) {
+  // Hard collisions look a step ahead: the list must hold every pair that can touch by its end.
+  const double ahead = hard_particles() ? reach_this_step() : 0;
+  const double moved = std::sqrt(largest_displacement2_) + ahead;
+  if (any_rank(moved > half_skin || walls_moved())) {
     particles.resize(locals);
     rebuild();
+    if (any_rank(ahead > half_skin)) {
+      const Located fastest = most_energetic_particle();
+      throw Error(fmt::format(
+          "step {} (t = {:.6g} s): a particle travels {:.3g} m in a step (the most energetic, {}, "
+          "at ({:.4g}, {:.4g}, {:.4g})), more than half the neighbour-list skin of {:.3g} m: hard "
+          "collisions could be missed; raise dem.skin to at least {:.3g} m or shorten the step",
+          steps_, time_, ahead, fastest.id, fastest.position.x(), fastest.position.y(),
+          fastest.position.z(), neighbours_.skin(), 2 * ahead));
+    }
   }
   Tally tally;
   with_normal_law(*normal_, [&](const auto& law) {
     using Law = std::decay_t<decltype(law)>;
     const bool spheres_only = omega_ == particles.omega_body.data();
     auto all_pairs = [&](auto spheres, auto ghosts) {
-      if (!settings_.particle_collisions) return;
+      if (!settings_.particle_collisions || settings_.hard_particle_collisions) return;
       for (auto& pair : neighbours_.pairs())
         contact<Law, decltype(spheres)::value, decltype(ghosts)::value>(law, pair, tally);
     };
@@ -406,6 +418,30 @@ void DemSystem::compute_forces() {
   });
   elastic_ = tally.elastic;
   contact_halves_ = tally.contacts;
+  if (hard_particles()) resolve_hard_collisions();
+}
+
+// The farthest a sub-sphere of this rank (or a ghost) travels over the coming step.
+double DemSystem::reach_this_step() const {
+  double fastest = 0;
+  for (std::size_t p = 0; p < particles.size(); ++p)
+    fastest = std::max(fastest, particles.velocity[p].norm() +
+                                    omega_[p].norm() * types_[particles.type[p]].bounding_radius);
+  return fastest * settings_.time_step;
+}
+
+void DemSystem::resolve_hard_collisions() {
+  const std::size_t nt = types_.size();
+  const HardCollisions::Step step{
+      subs_,
+      particles,
+      particles.size() - ghosts(),
+      omega_,
+      types_,
+      [&](int a, int b) { return type_pairs_[std::size_t(a) * nt + std::size_t(b)].restitution; },
+      any_periodic_ ? &domain_ : nullptr,
+      settings_.time_step};
+  hard_.resolve(step, neighbours_.pairs());
 }
 
 // A wall that moved more than half the skin since the wall list was built could reach a
@@ -668,7 +704,7 @@ double DemSystem::steps_per_contact(double speed) const {
     shortest = std::min(shortest, normal_->contact_duration(c, mass, pp.restitution, speed));
   };
   for (const auto& a : types_) {
-    if (settings_.particle_collisions)
+    if (settings_.particle_collisions && !settings_.hard_particle_collisions)
       for (const auto& b : types_)
         check(a, effective(a.smallest_radius, b.smallest_radius), effective(a.mass, b.mass),
               b.material);
@@ -681,7 +717,7 @@ double DemSystem::steps_per_contact(double speed) const {
 // Rayleigh time T_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766) of the smallest sub-sphere.
 double DemSystem::steps_per_rayleigh_time() const {
   double shortest = 1e300;
-  if (!settings_.particle_collisions && settings_.hard_walls) return shortest;  // no contacts
+  if (!soft_particles() && settings_.hard_walls) return shortest;  // no contacts
   for (std::size_t k = 0; k < types_.size(); ++k) {
     const Material& m = materials_[types_[k].material];
     shortest = std::min(shortest, pi * types_[k].smallest_radius *

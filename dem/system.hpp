@@ -13,6 +13,7 @@
 #include "dem/contact/pair_properties.hpp"
 #include "dem/decomposition.hpp"
 #include "dem/domain.hpp"
+#include "dem/hard_collision.hpp"
 #include "dem/neighbour_list.hpp"
 #include "dem/particle_exchange.hpp"
 #include "dem/particle_type.hpp"
@@ -32,6 +33,9 @@ struct DemSettings {
   bool particle_collisions = true;
   // Walls as instantaneous frictionless rebounds (dem/hard_wall.hpp) instead of soft contacts.
   bool hard_walls = false;
+  // Collisions between particles as instantaneous frictionless impulses detected ahead over the
+  // step (dem/hard_collision.hpp) instead of soft contacts.
+  bool hard_particle_collisions = false;
 };
 
 struct Energies {  // over all ranks
@@ -100,6 +104,8 @@ class DemSystem {
   double time() const { return time_; }
   long step_count() const { return steps_; }
   long contacts() const { return contact_halves_ / 2; }  // touching this rank's particles
+  // Hard collisions so far with this rank's particles (one with a ghost counts one half).
+  double hard_collisions() const { return hard_.total(); }
   const std::vector<ParticleType>& types() const { return types_; }
   const std::vector<Wall>& walls() const { return walls_; }
   std::vector<Wall>& walls() { return walls_; }
@@ -141,6 +147,14 @@ class DemSystem {
   void wall_contact(const Law& law, int a, const Wall& wall, ContactHistory& history,
                     std::uint8_t& active, Tally& tally);
   void apply(int p, const Vec3& force, const Vec3& arm);
+  bool hard_particles() const {
+    return settings_.particle_collisions && settings_.hard_particle_collisions;
+  }
+  bool soft_particles() const {
+    return settings_.particle_collisions && !settings_.hard_particle_collisions;
+  }
+  double reach_this_step() const;
+  void resolve_hard_collisions();
 
   std::vector<ParticleType> types_;
   std::vector<Material> materials_;
@@ -174,6 +188,7 @@ class DemSystem {
   };
   std::vector<NearWall> near_wall_;   // built with the neighbour list
   std::vector<Vec3> wall_reference_;  // the walls' points when it was built
+  HardCollisions hard_;
   double elastic_ = 0;
   double time_ = 0;
   long steps_ = 0;

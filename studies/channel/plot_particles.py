@@ -47,6 +47,8 @@ def main():
         if np.any(np.abs(d["cos_x"] - d["cos_y"]) > 1e-9) or "fibre" in name:
             axes[3].semilogx(yp, d["cos_x"], "o-", ms=3, label=name + " |cos x|")
             axes[3].semilogx(yp, d["cos_y"], "s--", ms=3, label=name + " |cos y|")
+        if "hard_collisions" in s["particles"]:
+            print(f"{name}: {s['particles']['hard_collisions']:.0f} collisions between particles")
         print(f"{name}: {s['particles']['count']} particles, {s['statistics']['samples']} samples, "
               f"t = {s['time']:.3g} s; C/C0 = {d['concentration'][0]:.3g} at y+ = {yp[0]:.2f}, "
               f"{d['concentration'][1]:.3g} at {yp[1]:.2f}")
@@ -58,7 +60,10 @@ def main():
     for a in axes:
         a.grid(alpha=0.3)
         a.legend(fontsize=7)
-    fig.suptitle("Particles in the channel of Marchioli et al. 2008 (Re_tau = 150, one-way)")
+    modes = sorted({load(r)[1]["particles"]["coupling"] for r in args.runs
+                    if os.path.exists(os.path.join(r, "particles.csv"))})
+    fig.suptitle("Particles in the channel of Marchioli et al. 2008 (Re_tau = 150, "
+                 + ", ".join(modes) + ")")
     fig.tight_layout()
     fig.savefig(args.output, dpi=120)
     print("wrote", args.output)

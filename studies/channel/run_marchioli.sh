@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The channel of Marchioli et al. 2008 with spheres of St+ = 1, 5, 25 and fibres of aspect ratio 5
-# at St+ = 5, one-way coupled, all released into the same developed single-phase flow; then the
-# plots. Usage: bash studies/channel/run_marchioli.sh BUILD_DIR PYTHON [short|full] [PARTICLES]
+# at St+ = 5, one-way coupled, and the fibres four-way coupled too, all released into the same
+# developed single-phase flow; then the plots. Usage: bash studies/channel/run_marchioli.sh BUILD_DIR PYTHON [short|full] [PARTICLES]
 # "short" runs 2,000 particles for 0.2 s (a first look in minutes); "full" 20,000 (or PARTICLES)
 # for 1 s after 4 s of single-phase flow: about an hour on one core for 10,000.
 set -euo pipefail
@@ -36,6 +36,12 @@ if [ ! -f "$out/fibres_st5/summary.json" ]; then
   "$bin" channel "$here/fibres_marchioli.toml" -o "$out/fibres_st5" --initial-flow "$start" \
     --set types.fibres.count=$count "${set_short[@]}"
 fi
+# The same fibres four-way coupled: hard collisions (impulses detected a sub-step ahead).
+if [ ! -f "$out/fibres_st5_4way/summary.json" ]; then
+  "$bin" channel "$here/fibres_marchioli.toml" -o "$out/fibres_st5_4way" --initial-flow "$start" \
+    --set types.fibres.count=$count --set coupling.mode=four-way \
+    --set dem.particle_contacts=hard "${set_short[@]}"
+fi
 "$python" "$here/plot_particles.py" "$out"/spheres_st1 "$out"/spheres_st5 "$out"/spheres_st25 \
-  "$out"/fibres_st5 -o "$out/marchioli.png"
+  "$out"/fibres_st5 "$out"/fibres_st5_4way -o "$out/marchioli.png"
 "$python" "$here/plot_plane.py" "$out/fibres_st5" --y-plus 8 -o "$out/figure5.png"

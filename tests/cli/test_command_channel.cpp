@@ -141,19 +141,42 @@ TEST_F(ChannelCommand, RestartContinuesBitForBit) {
 }
 
 TEST_F(ChannelCommand, ParticlesGiveTheSameAnswerOnOneRankAndOnTwo) {
-  for (const std::string mode : {"one-way", "two-way"}) {
-    const std::string c = write_case(channel + with_mode(particles, mode), mode + ".toml");
+  for (const std::string mode : {"one-way", "two-way", "four-way"}) {
+    // Four-way: a second kind of sphere shot through the first at 1.5 m/s, both 2 mm, so that
+    // they meet (some 80 collisions expected from the number density and cross-section).
+    const std::string fast = R"(
+[types.fast]
+shape = { kind = "sphere", d_eq = 2e-3 }
+density = 1000
+material = "glass"
+count = 150
+velocity = [1.5, 0, 0]
+)";
+    const std::string c = write_case(
+        channel + with_mode(particles, mode) + (mode == "four-way" ? fast : ""), mode + ".toml");
     const auto one = dir / (mode + "-1"), two = dir / (mode + "-2");
-    // One-way with hard walls (rebounds), two-way with soft wall contacts (DEM sub-steps).
-    const std::string walls = mode == "one-way" ? " --set dem.wall_contacts=hard" : "";
+    // One-way with hard walls (rebounds), two-way with soft wall contacts (DEM sub-steps),
+    // four-way with hard walls and hard collisions.
+    std::string walls;
+    if (mode == "one-way") walls = " --set dem.wall_contacts=hard";
+    if (mode == "four-way")
+      walls =
+          " --set dem.wall_contacts=hard --set dem.particle_contacts=hard"
+          " --set types.st5.shape.d_eq=2e-3";
     const auto r1 = test::run("channel " + c + " -o " + one.string() + walls);
     ASSERT_EQ(r1.exit_code, 0) << r1.output;
     const auto r2 = test::run_on(2, "channel " + c + " -o " + two.string() + walls);
     ASSERT_EQ(r2.exit_code, 0) << r2.output;
     const auto s1 = summary(one), s2 = summary(two);
-    EXPECT_EQ(s1["particles"]["count"], 150);
-    EXPECT_EQ(s2["particles"]["count"], 150);
-    if (mode == "one-way") {
+    EXPECT_EQ(s1["particles"]["count"], mode == "four-way" ? 300 : 150);
+    EXPECT_EQ(s2["particles"]["count"], s1["particles"]["count"]);
+    if (mode == "four-way") {
+      // Every collision with the other rank's particle counted by both halves.
+      EXPECT_GT(s1["particles"]["hard_collisions"].get<double>(), 0);
+      EXPECT_EQ(s1["particles"]["hard_collisions"], s2["particles"]["hard_collisions"]);
+      std::printf("four-way: %g hard collisions\n",
+                  s1["particles"]["hard_collisions"].get<double>());
+    } else if (mode == "one-way") {
       // Only the Stokes time asks for sub-steps: 20 per response time.
       const double dt = s1["time_step"].get<double>();
       const double tau = s1["particles"]["response_time"].get<double>();

@@ -4,6 +4,7 @@ shapeflow_test(test_dem_unit LABELS unit LIBRARIES shapeflow_dem SOURCES
   contact/test_tangential_mindlin.cpp
   test_wall.cpp
   test_hard_wall.cpp
+  test_hard_collision.cpp
   test_neighbour_list.cpp
   test_system.cpp)
 

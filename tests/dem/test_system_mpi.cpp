@@ -339,6 +339,87 @@ TEST(DistributedDem, ContactHistoriesMoveWithTheirParticles) {
   EXPECT_LT(c.velocity, 1e-10);
 }
 
+// A dilute gas of spheres and spheroid clumps in a box periodic every way, no gravity, hard
+// collisions (dem/hard_collision.hpp) of restitution 0.9, each particle travelling a fifth of its
+// diameter a step: collisions with ghosts, detected a step ahead, across rank boundaries.
+std::unique_ptr<DemSystem> make_hard_gas() {
+  std::vector<ParticleType> types{
+      make_particle_type("bead", Sphere(radius), 1, 2500.0, 0),
+      make_particle_type("rod", Spheroid::from_d_eq(2e-3, 2.5), 6, 2500.0, 0)};
+  const Domain domain{Vec3(0, 0, 0), Vec3(0.024, 0.016, 0.02), {true, true, true}};
+  const Material glass{
+      .youngs_modulus = 5e9, .poisson_ratio = 0.25, .restitution = 0.9, .friction = 0.4};
+  DemSettings settings;
+  settings.time_step = 2e-4;
+  settings.gravity = Vec3::Zero();
+  settings.hard_particle_collisions = true;
+  settings.skin = 2e-3;  // twice the farthest a sub-sphere (spinning rods too) travels a step
+  auto system = std::make_unique<DemSystem>(
+      types, std::vector<Material>{glass}, std::vector<Wall>{}, domain,
+      make_normal_model("hertz_damped"), make_rotation_integrator("seelen_2016"), settings);
+  auto scatter = [](long n, int k) {
+    return std::fmod(std::sin(12.9898 * double(n) + 78.233 * k) * 43758.5453, 1.0);
+  };
+  long id = 0;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 6; ++i, ++id) {
+        const Vec3 x(0.004 * (i + 0.5), 0.004 * (j + 0.5), 0.005 * (k + 0.5));
+        const Vec3 v(scatter(id, 0), scatter(id, 1), scatter(id, 2));
+        if (id % 3 == 0)
+          system->particles.add(id, 1, x, v,
+                                Quat(Eigen::AngleAxisd(3 * scatter(id, 3), Vec3::UnitY())),
+                                Vec3(200 * scatter(id, 4), 100 * scatter(id, 5), 0));
+        else
+          system->particles.add(id, 0, x, v);
+      }
+  return system;
+}
+
+TEST(DistributedDem, HardCollisionsGiveTheSameGasAsOneRank) {
+  auto momentum = [](const DemSystem& s) {
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t p = 0; p < s.particles.size(); ++p)
+      sum += s.types()[s.particles.type[p]].mass * s.particles.velocity[p];
+    MPI_Allreduce(MPI_IN_PLACE, sum.data(), 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return sum;
+  };
+  // A few collisions per particle: a hard-sphere gas is chaotic, each collision multiplying a
+  // difference by about the mean free path over the radius; 3000 steps (60 collisions each)
+  // separate the runs by centimetres from rounding alone.
+  const long steps = 200;
+  int ranks;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  const Comparison c = compare_with_one_rank(make_hard_gas, steps);
+  // The distributed run's collisions, summed: each rank counts its particles' halves.
+  auto system = make_hard_gas();
+  system->distribute(Decomposition::with_min_width(MPI_COMM_WORLD, system->decomposition().domain(),
+                                                   system->halo()));
+  system->initialise();
+  const Vec3 momentum_before = momentum(*system);
+  const double kinetic_before = system->energies().translational;
+  for (int n = 0; n < steps; ++n) system->step();
+  double collisions = system->hard_collisions();
+  MPI_Allreduce(MPI_IN_PLACE, &collisions, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  const Vec3 momentum_after = momentum(*system);
+  const double kinetic_after = system->energies().translational;
+  if (world_rank() != 0) return;
+  std::printf("%.0f collisions on %d ranks; translational energy %.4g -> %.4g J\n", collisions,
+              ranks, kinetic_before, kinetic_after);
+  ASSERT_EQ(c.particles, c.reference_particles);
+  EXPECT_GT(c.moved, 10);
+  EXPECT_GT(collisions, 50);
+  EXPECT_EQ(collisions, std::floor(collisions));   // both halves of every collision with a ghost
+  EXPECT_LT(kinetic_after, 0.9 * kinetic_before);  // e = 0.9 dissipates
+  // Equal and opposite impulses: the momentum to rounding of the particles' (96 of them at
+  // speeds up to 1.7 m/s).
+  const double scale = 96 * make_hard_gas()->types()[1].mass;
+  EXPECT_LT((momentum_after - momentum_before).norm(), 1e-14 * scale);
+  // One collision with a ghost missed or applied on one side only changes a velocity by ~1 m/s.
+  EXPECT_LT(c.position, 1e-9);
+  EXPECT_LT(c.velocity, 1e-6);
+}
+
 TEST(DistributedDem, SameTrajectoriesAsOneRank) {
   // Reference: the whole system on rank 0 alone.
   const long steps = 6000;
