@@ -1,6 +1,7 @@
 # correlations: the C_D, C_L, C_T, C_R forms (one class per form), the built-in published
-# correlations, the table file, the tabulated mode and the fitting stage. Depends on core only, so
-# that the coupled solver calls exactly the evaluation the fit used.
+# correlations, the voidage laws of dense suspensions (voidage/), the table file, the tabulated
+# mode and the fitting stage. Depends on core only, so that the coupled solver calls exactly the
+# evaluation the fit used.
 add_library(shapeflow_correlations
   form.cpp
   forms/zastawny_drag.cpp
@@ -18,6 +19,11 @@ add_library(shapeflow_correlations
   table.cpp
   table_correlation.cpp
   range_guard.cpp
+  voidage/voidage_law.cpp
+  voidage/di_felice_1994.cpp
+  voidage/beetstra_2007.cpp
+  voidage/tenneti_2011.cpp
+  voidage/ergun_wen_yu.cpp
   campaign_results.cpp
   fit_campaign.cpp
   fit.cpp

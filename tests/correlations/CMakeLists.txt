@@ -7,7 +7,12 @@ shapeflow_test(test_correlations_unit LABELS unit LIBRARIES shapeflow_correlatio
   test_tabulated_coefficient.cpp
   test_range_guard.cpp
   test_fit.cpp
-  test_fit_campaign.cpp)
+  test_fit_campaign.cpp
+  voidage/test_voidage_law.cpp
+  voidage/test_di_felice_1994.cpp
+  voidage/test_beetstra_2007.cpp
+  voidage/test_tenneti_2011.cpp
+  voidage/test_ergun_wen_yu.cpp)
 
 # Table files go through parallel HDF5, which needs MPI started.
 shapeflow_test(test_correlations_table LABELS unit RANKS 1 LIBRARIES shapeflow_correlations
