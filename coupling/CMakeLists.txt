@@ -10,6 +10,7 @@ add_library(shapeflow_coupling
   particle_loads.cpp
   grid_fluid.cpp
   momentum_source.cpp
+  void_fraction.cpp
   point_particle_coupling.cpp
   particle_case.cpp
   channel_particle_statistics.cpp

@@ -2,6 +2,7 @@ shapeflow_test(test_coupling_unit LABELS unit RANKS 1 LIBRARIES shapeflow_coupli
   interpolation/test_interpolation.cpp
   test_grid_fluid.cpp
   test_momentum_source.cpp
+  test_void_fraction.cpp
   test_point_particle_coupling.cpp)
 
 shapeflow_test(test_coupling_forces LABELS unit LIBRARIES shapeflow_coupling SOURCES
@@ -14,4 +15,5 @@ shapeflow_test(test_coupling_forces LABELS unit LIBRARIES shapeflow_coupling SOU
 shapeflow_test(test_coupling_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_coupling SOURCES
   test_grid_fluid.cpp
   test_momentum_source.cpp
+  test_void_fraction.cpp
   test_point_particle_coupling.cpp)

@@ -1,0 +1,157 @@
+// coupling/void_fraction: the solid volume of the particles spread over the cells (issue 8). The
+// total is the particles' volume to rounding, also next to walls (the kernel mirrored) and across
+// periodic sides, for spheres and clumps; a lattice at the kernel's spacing gives a uniform field
+// (the cosine kernel's partition of unity); no value leaves (0, 1]; and the field on two ranks is
+// the one-rank field.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/error.hpp"
+#include "core/shapes/primitives.hpp"
+#include "coupling/void_fraction.hpp"
+#include "flow/field_access.hpp"
+
+namespace shapeflow::coupling {
+namespace {
+
+std::array<flow::Axis, 3> bed_axes() {
+  return {flow::Axis::uniform(0, 0.08, 8, true), flow::Axis::wall_refined(0, 0.06, 8, 0.8),
+          flow::Axis::uniform(0, 0.05, 5, true)};
+}
+
+flow::StaggeredGrid bed_grid(MPI_Comm comm) {
+  flow::Boundaries b = flow::Boundaries::all_periodic();
+  b.side[1][0] = b.side[1][1] = flow::BoundaryCondition::wall();
+  return flow::StaggeredGrid(comm, bed_axes(), b);
+}
+
+bool in_my_cells(const flow::StaggeredGrid& grid, const Vec3& x) {
+  bool mine = true;
+  for (int d = 0; d < 3; ++d)
+    mine &= x(d) >= grid.axis(d).face(grid.owned().begin[d]) &&
+            x(d) < grid.axis(d).face(grid.owned().end[d]);
+  return mine;
+}
+
+double widest_cell(const flow::StaggeredGrid& grid) {
+  double widest = 0;
+  for (int d = 0; d < 3; ++d)
+    for (int i = 0; i < grid.cells(d); ++i) widest = std::max(widest, grid.axis(d).width(i));
+  return widest;
+}
+
+// Spheres and spheroid clumps everywhere, many within a kernel of a wall or a periodic side; every
+// rank draws the same and adds those in its cells.
+struct Scatter {
+  dem::ParticleType sphere = dem::make_particle_type("s", Sphere(1e-3), 1, 2500, 0);
+  dem::ParticleType rod =
+      dem::make_particle_type("rod", Spheroid::from_d_eq(2e-3, 3.0), 8, 2500, 0);
+  double volume = 0;  // of all particles, over all ranks
+  void add_to(VoidFraction& field, const flow::StaggeredGrid& grid, bool all = false) {
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    volume = 0;
+    for (int n = 0; n < 400; ++n) {
+      const Vec3 x(0.08 * u(random), 0.001 + 0.058 * u(random), 0.05 * u(random));
+      const Quat q(Eigen::AngleAxisd(6 * u(random), Vec3(u(random), u(random), 1).normalized()));
+      const dem::ParticleType& t = n % 4 == 0 ? rod : sphere;
+      volume += t.mass / t.density;
+      if (all || in_my_cells(grid, x)) field.add_particle(t, x, q);
+    }
+  }
+};
+
+TEST(VoidFraction, TotalIsTheParticlesVolumeNextToWallsAndAcrossPeriodicSides) {
+  const auto grid = bed_grid(MPI_COMM_WORLD);
+  VoidFraction field(grid, widest_cell(grid));
+  Scatter scatter;
+  scatter.add_to(field, grid);
+  field.assemble();
+  const double total = field.total_solid_volume();
+  std::printf("solid volume %.15e m^3 against the particles' %.15e (%.1e)\n", total, scatter.volume,
+              total / scatter.volume - 1);
+  EXPECT_NEAR(total, scatter.volume, 1e-13 * scatter.volume);
+  EXPECT_EQ(field.clamped(), 0);
+  double lowest = 1, highest = 0;
+  const flow::OwnedField voidage(grid.dm(), field.voidage());
+  const flow::IndexRange& o = grid.owned();
+  for (int k = o.begin[2]; k < o.end[2]; ++k)
+    for (int j = o.begin[1]; j < o.end[1]; ++j)
+      for (int i = o.begin[0]; i < o.end[0]; ++i) {
+        lowest = std::min(lowest, voidage(i, j, k));
+        highest = std::max(highest, voidage(i, j, k));
+      }
+  EXPECT_GT(lowest, 0);
+  EXPECT_LE(highest, 1);
+  EXPECT_LT(lowest, 1);  // the particles are there
+}
+
+TEST(VoidFraction, LatticeAtTheKernelSpacingGivesAUniformField) {
+  // One sphere per cell, off the cell centres: the cosine kernel's copies b apart sum to one.
+  const double h = 0.01;
+  const flow::StaggeredGrid grid(
+      MPI_COMM_WORLD,
+      {flow::Axis::uniform(0, 8 * h, 8, true), flow::Axis::uniform(0, 6 * h, 6, true),
+       flow::Axis::uniform(0, 5 * h, 5, true)},
+      flow::Boundaries::all_periodic());
+  VoidFraction field(grid, h);
+  const double volume = pi / 6 * std::pow(4e-3, 3);
+  for (int k = 0; k < 5; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 8; ++i) {
+        const Vec3 x = h * Vec3(i + 0.13, j + 0.71, k + 0.42);
+        if (in_my_cells(grid, x)) field.add_sphere(x, volume);
+      }
+  field.assemble();
+  const flow::OwnedField solid(grid.dm(), field.solid_fraction());
+  const flow::IndexRange& o = grid.owned();
+  for (int k = o.begin[2]; k < o.end[2]; ++k)
+    for (int j = o.begin[1]; j < o.end[1]; ++j)
+      for (int i = o.begin[0]; i < o.end[0]; ++i)
+        EXPECT_NEAR(solid(i, j, k), volume / (h * h * h), 1e-14) << i << " " << j << " " << k;
+}
+
+TEST(VoidFraction, CrowdedCellsAreHeldAtTheMinimumVoidage) {
+  const auto grid = bed_grid(MPI_COMM_WORLD);
+  VoidFraction field(grid, widest_cell(grid), 0.3);
+  const Vec3 x(0.045, 0.03, 0.025);
+  if (in_my_cells(grid, x)) field.add_sphere(x, 1e-3);  // ten times a cell
+  field.assemble();
+  EXPECT_GT(field.clamped(), 0);
+  const flow::OwnedField voidage(grid.dm(), field.voidage());
+  const flow::IndexRange& o = grid.owned();
+  for (int k = o.begin[2]; k < o.end[2]; ++k)
+    for (int j = o.begin[1]; j < o.end[1]; ++j)
+      for (int i = o.begin[0]; i < o.end[0]; ++i) EXPECT_GE(voidage(i, j, k), 0.3);
+}
+
+TEST(VoidFraction, RefusesKernelsNarrowerThanACellOrWiderThanTheGhosts) {
+  const auto grid = bed_grid(MPI_COMM_WORLD);
+  EXPECT_THROW(VoidFraction(grid, 0.5 * widest_cell(grid)), InputError);
+  EXPECT_THROW(VoidFraction(grid, 0.03), InputError);
+  EXPECT_THROW(VoidFraction(grid, widest_cell(grid), 1.5), InputError);
+}
+
+TEST(VoidFraction, SameFieldOnEveryNumberOfRanks) {
+  const auto grid = bed_grid(MPI_COMM_WORLD);
+  const auto alone = bed_grid(MPI_COMM_SELF);  // the whole bed on this rank
+  VoidFraction field(grid, widest_cell(grid)), reference(alone, widest_cell(alone));
+  Scatter scatter;
+  scatter.add_to(field, grid);
+  scatter.add_to(reference, alone, true);
+  field.assemble();
+  reference.assemble();
+  const flow::OwnedField a(grid.dm(), field.solid_fraction());
+  const flow::OwnedField b(alone.dm(), reference.solid_fraction());
+  const flow::IndexRange& o = grid.owned();
+  double worst = 0;
+  for (int k = o.begin[2]; k < o.end[2]; ++k)
+    for (int j = o.begin[1]; j < o.end[1]; ++j)
+      for (int i = o.begin[0]; i < o.end[0]; ++i)
+        worst = std::max(worst, std::abs(a(i, j, k) - b(i, j, k)));
+  EXPECT_LT(worst, 1e-15);
+}
+
+}  // namespace
+}  // namespace shapeflow::coupling
