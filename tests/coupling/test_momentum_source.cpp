@@ -8,6 +8,7 @@
 
 #include "coupling/grid_fluid.hpp"
 #include "coupling/momentum_source.hpp"
+#include "tests/coupling/coupling_fixtures.hpp"
 
 namespace shapeflow::coupling {
 namespace {
@@ -22,13 +23,7 @@ flow::StaggeredGrid channel_grid() {
       b);
 }
 
-bool in_my_cells(const flow::StaggeredGrid& grid, const Vec3& x) {
-  bool mine = true;
-  for (int d = 0; d < 3; ++d)
-    mine &= x(d) >= grid.axis(d).face(grid.owned().begin[d]) &&
-            x(d) < grid.axis(d).face(grid.owned().end[d]);
-  return mine;
-}
+using test::in_my_cells;
 
 class MomentumSourceTest : public testing::TestWithParam<std::string> {};
 

@@ -11,6 +11,7 @@
 #include "core/shapes/primitives.hpp"
 #include "coupling/void_fraction.hpp"
 #include "flow/field_access.hpp"
+#include "tests/coupling/coupling_fixtures.hpp"
 
 namespace shapeflow::coupling {
 namespace {
@@ -26,13 +27,7 @@ flow::StaggeredGrid bed_grid(MPI_Comm comm) {
   return flow::StaggeredGrid(comm, bed_axes(), b);
 }
 
-bool in_my_cells(const flow::StaggeredGrid& grid, const Vec3& x) {
-  bool mine = true;
-  for (int d = 0; d < 3; ++d)
-    mine &= x(d) >= grid.axis(d).face(grid.owned().begin[d]) &&
-            x(d) < grid.axis(d).face(grid.owned().end[d]);
-  return mine;
-}
+using test::in_my_cells;
 
 double widest_cell(const flow::StaggeredGrid& grid) {
   double widest = 0;
