@@ -1,5 +1,7 @@
 #include "coupling/forces/correlation_loads.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "core/error.hpp"
@@ -9,12 +11,14 @@ namespace shapeflow::coupling {
 
 CorrelationLoads::CorrelationLoads(std::shared_ptr<const correlations::Correlation> correlation,
                                    PointParticleShape shape, FluidProperties fluid,
-                                   bool rotational_torque)
+                                   bool rotational_torque,
+                                   std::shared_ptr<const correlations::VoidageLaw> voidage_law)
     : correlation_(std::move(correlation)),
       guard_(*correlation_),
       shape_(shape),
       fluid_(fluid),
-      rotational_torque_(rotational_torque) {
+      rotational_torque_(rotational_torque),
+      voidage_law_(std::move(voidage_law)) {
   if (rotational_torque_ && !correlation_->has_rotation())
     throw InputError("the correlation " + correlation_->name() +
                      " has no rotational torque coefficient C_R: give one with rotation, or "
@@ -31,6 +35,10 @@ HydrodynamicLoads CorrelationLoads::loads(const FluidAtParticle& fluid,
   out.pressure = -shape_.volume() * fluid.pressure_gradient;  // eq 2 (sign: see the header)
   const Vec3 axis = particle.orientation * shape_.body_axis;
 
+  const double eps = fluid.voidage;
+  if (!(eps > 0 && eps <= 1))
+    throw Error(
+        fmt::format("hydrodynamic loads: a voidage of {} at the particle (expected (0, 1])", eps));
   const Vec3 u = fluid.velocity - particle.velocity;
   const double speed = u.norm();
   if (speed > 0) {
@@ -40,7 +48,13 @@ HydrodynamicLoads CorrelationLoads::loads(const FluidAtParticle& fluid,
         std::acos(std::clamp(frame.stream.dot(axis.normalized()), -1.0, 1.0)));
     const correlations::Coefficients c = guard_.at(out.re, out.phi, counters);
     const double q = 0.5 * rho * speed * speed;
-    out.drag = c.cd * q * (pi * d * d / 4) * frame.stream;          // eq 10
+    out.drag = c.cd * q * (pi * d * d / 4) * frame.stream;  // eq 10
+    if (voidage_law_ && eps < 1) {  // the suspension's drag at the superficial slip
+      const double re_s = eps * out.re;
+      const double cd_s = guard_.at(re_s, out.phi, counters).cd;
+      out.drag = voidage_law_->correction(eps, re_s) * cd_s * (eps * eps * q) * (pi * d * d / 4) *
+                 frame.stream;
+    }
     out.lift = c.cl * q * (pi * d * d / 4) * frame.lift;            // eq 11
     out.pitching = c.ct * q * (pi * d * d * d / 8) * frame.normal;  // eq 12
   }

@@ -13,9 +13,16 @@
 // correlations::RangeGuard (Stokes scaling below the range, clamped and counted above).
 // Eq 2 prints the pressure term as +V_p grad P; with a hydrostatic pressure, grad p = rho_f g,
 // only -V_p grad p gives Archimedes' upthrust, which is what is implemented (and tested).
+// Among other particles (a voidage eps < 1 and a voidage law, correlations/voidage/) the drag is
+// the law's: the correlation's C_D at the superficial slip U_s = eps u and Re_s = eps Re, times
+// the law's correction f(eps, Re_s),
+//   F_D = f(eps, Re_s) C_D(Re_s, phi) rho/2 |U_s|^2 pi d^2/4 e_u,
+// so that a spheroid keeps its table's angle dependence; lift and torques stay the single
+// particle's (no dense-suspension data exists for them).
 #include <memory>
 
 #include "correlations/correlation.hpp"
+#include "correlations/voidage/voidage_law.hpp"
 #include "coupling/forces/hydrodynamic_model.hpp"
 
 namespace shapeflow::coupling {
@@ -30,7 +37,8 @@ class CorrelationLoads final : public HydrodynamicModel {
  public:
   // Throws InputError when `rotational_torque` is asked for and the source has no C_R.
   CorrelationLoads(std::shared_ptr<const correlations::Correlation> correlation,
-                   PointParticleShape shape, FluidProperties fluid, bool rotational_torque = true);
+                   PointParticleShape shape, FluidProperties fluid, bool rotational_torque = true,
+                   std::shared_ptr<const correlations::VoidageLaw> voidage_law = nullptr);
   std::string name() const override { return "correlation"; }
   HydrodynamicLoads loads(const FluidAtParticle& fluid, const ParticleMotion& particle,
                           correlations::RangeCounters& counters) const override;
@@ -41,6 +49,7 @@ class CorrelationLoads final : public HydrodynamicModel {
   PointParticleShape shape_;
   FluidProperties fluid_;
   bool rotational_torque_;
+  std::shared_ptr<const correlations::VoidageLaw> voidage_law_;
 };
 
 }  // namespace shapeflow::coupling

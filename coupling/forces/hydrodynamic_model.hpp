@@ -23,6 +23,8 @@ struct FluidAtParticle {
   Vec3 pressure_gradient = Vec3::Zero();
   // Velocity gradient G_ij = du_i/dx_j (Jeffery's model needs the strain rate as well).
   Mat3 velocity_gradient = Mat3::Zero();
+  // The fluid's volume fraction around the particle (volume-averaged CFD/DEM); 1: alone.
+  double voidage = 1;
 };
 
 struct ParticleMotion {

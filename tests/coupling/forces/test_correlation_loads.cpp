@@ -1,7 +1,8 @@
 // coupling/forces/correlation_loads: the paper's eqs 10 to 14 and eq 2's pressure-gradient force
 // against exact solutions (Stokes drag and rotation of a sphere, Archimedes) and the design's
 // conventions (lift in the plane of the stream and the axis, the pitching torque turning a
-// prolate spheroid broadside).
+// prolate spheroid broadside); among other particles, the voidage laws' drag and Ergun's pressure
+// drop through a fixed bed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -136,6 +137,90 @@ TEST(CorrelationLoads, NoRelativeMotionNoLoads) {
   const HydrodynamicLoads l = model.loads(fluid, particle, counters);
   EXPECT_EQ(l.force().norm(), 0.0);
   EXPECT_EQ(l.torque().norm(), 0.0);
+}
+
+}  // namespace
+}  // namespace shapeflow::coupling
+
+namespace shapeflow::coupling {
+namespace {
+
+// Among other particles: the voidage law's drag (correlations/voidage/), against the laws' own
+// definitions and Ergun's pressure drop.
+std::shared_ptr<const correlations::VoidageLaw> law(const std::string& name) {
+  return correlations::make_voidage_law(name);
+}
+
+HydrodynamicLoads dense_loads(const CorrelationLoads& model, double voidage, const Vec3& slip,
+                              const Quat& q = Quat::Identity()) {
+  correlations::RangeCounters counters;
+  FluidAtParticle fluid;
+  fluid.velocity = slip;
+  fluid.voidage = voidage;
+  ParticleMotion particle;
+  particle.orientation = q;
+  return model.loads(fluid, particle, counters);
+}
+
+TEST(CorrelationLoads, DenseSphereDragIsTheVoidageLaw) {
+  // Tenneti's isolated limit is Schiller-Naumann: with that sphere correlation the drag is
+  // 3 pi mu d U_s F_T(eps, Re_s) exactly.
+  const double d = 1e-3;
+  const CorrelationLoads model(source("schiller-naumann"), {.d_eq = d}, air, true,
+                               law("tenneti2011"));
+  for (double eps : {0.45, 0.7, 0.95}) {
+    const Vec3 slip(0.3, 0.05, -0.1);
+    const HydrodynamicLoads l = dense_loads(model, eps, slip);
+    const double re_s = air.density * eps * slip.norm() * d / air.viscosity;
+    const Vec3 expected =
+        3 * pi * air.viscosity * d * eps * slip * law("tenneti2011")->normalised_drag(eps, re_s);
+    EXPECT_LT((l.drag - expected).norm(), 1e-12 * expected.norm()) << eps;
+  }
+}
+
+TEST(CorrelationLoads, FixedBedOfSpheresGivesErgunsPressureDrop) {
+  // -dp/dx eps = n F_d in a fixed bed (no wall friction): Ergun 1952 to rounding.
+  const double d = 1.5e-3, eps = 0.42, superficial = 0.4, phi = 1 - eps;
+  const CorrelationLoads model(source("schiller-naumann"), {.d_eq = d}, air, true,
+                               law("ergun-wen-yu"));
+  // The law's isolated limit is Schiller-Naumann too: C_D(Re_s) cancels against it.
+  const HydrodynamicLoads l = dense_loads(model, eps, Vec3(superficial / eps, 0, 0));
+  const double n = phi / (pi * d * d * d / 6), mu = air.viscosity, rho = air.density;
+  const double ergun = 150 * mu * phi * phi * superficial / (eps * eps * eps * d * d) +
+                       1.75 * rho * phi * superficial * superficial / (eps * eps * eps * d);
+  std::printf("fixed bed eps = %.2f, U = %.2f m/s: n F_d / eps = %.6g Pa/m, Ergun %.6g Pa/m\n", eps,
+              superficial, n * l.drag.x() / eps, ergun);
+  EXPECT_NEAR(n * l.drag.x() / eps, ergun, 1e-12 * ergun);
+}
+
+TEST(CorrelationLoads, DenseSpheroidKeepsItsAngleDependenceAndAloneIsUnchanged) {
+  const CorrelationLoads dense(source("zastawny2012/ellipsoid-ar2.5"), {.d_eq = 2e-3}, air, false,
+                               law("di-felice1994"));
+  const CorrelationLoads alone(source("zastawny2012/ellipsoid-ar2.5"), {.d_eq = 2e-3}, air, false);
+  const Vec3 slip(0, 0, 0.5);
+  const Quat broadside(Eigen::AngleAxisd(pi / 2, Vec3::UnitX()));
+  // Broadside over end-on at eps = 0.6 is the single particle's ratio at U_s = 0.6 u.
+  const double ratio = dense_loads(dense, 0.6, slip, broadside).drag.norm() /
+                       dense_loads(dense, 0.6, slip).drag.norm();
+  const double single = dense_loads(alone, 1, 0.6 * slip, broadside).drag.norm() /
+                        dense_loads(alone, 1, 0.6 * slip).drag.norm();
+  EXPECT_NEAR(ratio, single, 1e-12 * single);
+  EXPECT_GT(ratio, 1.2);  // a spheroid broadside feels more drag
+  // At eps = 1 the law changes nothing; lift and pitching torque are the single particle's.
+  const Quat tilted(Eigen::AngleAxisd(pi / 4, Vec3::UnitX()));
+  const HydrodynamicLoads a = dense_loads(dense, 1, slip, tilted),
+                          b = dense_loads(alone, 1, slip, tilted),
+                          c = dense_loads(dense, 0.6, slip, tilted);
+  EXPECT_EQ(a.drag, b.drag);
+  EXPECT_EQ(c.lift, b.lift);
+  EXPECT_EQ(c.pitching, b.pitching);
+}
+
+TEST(CorrelationLoads, RefusesAVoidageOutsideZeroToOne) {
+  const CorrelationLoads model(source("schiller-naumann"), {.d_eq = 1e-3}, air, true,
+                               law("beetstra2007"));
+  for (double eps : {0.0, -0.1, 1.2, std::nan("")})
+    EXPECT_THROW(dense_loads(model, eps, Vec3(0.1, 0, 0)), Error) << eps;
 }
 
 }  // namespace
