@@ -16,6 +16,7 @@ add_library(shapeflow_flow
   diagnostics.cpp
   field_output.cpp
   checkpoint.cpp
+  voidage_projection.cpp
   poisson_fft.cpp
 )
 target_link_libraries(shapeflow_flow PUBLIC shapeflow_core PRIVATE PkgConfig::FFTW3)

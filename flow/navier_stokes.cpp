@@ -247,26 +247,13 @@ void NavierStokes::assemble_poisson_matrix() {
   PetscBool set = PETSC_FALSE;
   PETSC_CHECK(
       PetscOptionsGetString(nullptr, "poisson_", "-mat_type", mat_type, sizeof mat_type, &set));
-  const bool structured = set ? std::string(mat_type) == MATHYPRESTRUCT : uniform;
+  // A volume-averaged flow refills the operator every step: AIJ, which takes new values.
+  const bool structured =
+      !volume_averaged_ && (set ? std::string(mat_type) == MATHYPRESTRUCT : uniform);
   PETSC_CHECK(DMSetMatType(matrix_dm_, structured ? MATHYPRESTRUCT : MATAIJ));
   PETSC_CHECK(DMCreateMatrix(matrix_dm_, poisson_matrix_.out()));
   PETSC_CHECK(DMSetMatType(matrix_dm_, MATAIJ));
-  for_owned(grid_, [&](const std::array<int, 3>& n) {
-    MatStencil row{n[2], n[1], n[0], 0};
-    const StencilRow r = laplacian_row(grid_, pressure, n);
-    MatStencil columns[10];
-    double values[10];
-    for (int e = 0; e < r.size; ++e) {
-      const auto& entry = r.entries[e];
-      columns[e] =
-          MatStencil{n[2] + entry.offset[2], n[1] + entry.offset[1], n[0] + entry.offset[0], 0};
-      values[e] = -entry.weight;
-    }
-    PETSC_CHECK(
-        MatSetValuesStencil(poisson_matrix_, 1, &row, r.size, columns, values, INSERT_VALUES));
-  });
-  PETSC_CHECK(MatAssemblyBegin(poisson_matrix_, MAT_FINAL_ASSEMBLY));
-  PETSC_CHECK(MatAssemblyEnd(poisson_matrix_, MAT_FINAL_ASSEMBLY));
+  fill_poisson_matrix(nullptr);
   MatNullSpace constants;
   PETSC_CHECK(MatNullSpaceCreate(grid_.comm(), PETSC_TRUE, 0, nullptr, &constants));
   PETSC_CHECK(MatSetNullSpace(poisson_matrix_, constants));
@@ -302,11 +289,13 @@ void NavierStokes::assemble_poisson_matrix() {
   if (choice != "auto" && choice != "fft" && choice != "krylov")
     throw Error("-poisson_solver " + choice + ": expected auto, fft or krylov");
   const bool fft_applies = FftPoisson::line_direction(grid_) >= 0;
-  if (choice == "fft" && !fft_applies)
+  if (choice == "fft" && (!fft_applies || volume_averaged_))
     throw Error(
         "-poisson_solver fft: the grid needs two periodic, uniform directions and a "
-        "non-periodic third");
-  if (choice != "krylov" && fft_applies) fft_poisson_ = std::make_unique<FftPoisson>(grid_);
+        "non-periodic third, and a flow that is not volume-averaged");
+  fft_poisson_.reset();
+  if (choice != "krylov" && fft_applies && !volume_averaged_)
+    fft_poisson_ = std::make_unique<FftPoisson>(grid_);
 }
 
 NavierStokes::~NavierStokes() = default;
@@ -443,15 +432,21 @@ void NavierStokes::project() {
     LocalField* u[3] = {&u0, &u1, &u2};
     for (int c = 0; c < 3; ++c) fill_boundary_ghosts(c, *u[c]);
     OwnedField rhs(grid_.dm(), poisson_rhs_);
-    for_owned(grid_, [&](const std::array<int, 3>& n) {
-      double volume = 1;
-      for (int d = 0; d < 3; ++d) volume *= grid_.axis(d).width_wrapped(n[d]);
-      double flux = 0;
-      for (int d = 0; d < 3; ++d)
-        flux +=
-            volume / grid_.axis(d).width_wrapped(n[d]) * (u[d]->at(shifted(n, d, 1)) - u[d]->at(n));
-      rhs(n[0], n[1], n[2]) = -flux / dt;
-    });
+    if (!volume_averaged_) {
+      for_owned(grid_, [&](const std::array<int, 3>& n) {
+        rhs(n[0], n[1], n[2]) = -volume_flux(n, u, nullptr) / dt;
+      });
+    } else {
+      // The fluid volume a cell gains over the step enters as a source of flux.
+      const LocalField eps(grid_.dm(), voidage_);
+      const OwnedField before(grid_.dm(), voidage_old_);
+      for_owned(grid_, [&](const std::array<int, 3>& n) {
+        double volume = 1;
+        for (int d = 0; d < 3; ++d) volume *= grid_.axis(d).width(n[d]);
+        const double gained = volume * (eps.at(n) - before(n[0], n[1], n[2])) / dt;
+        rhs(n[0], n[1], n[2]) = -(volume_flux(n, u, &eps) + gained) / dt;
+      });
+    }
   }
   MatNullSpace constants;
   PETSC_CHECK(MatGetNullSpace(poisson_matrix_, &constants));

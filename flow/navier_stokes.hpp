@@ -120,6 +120,19 @@ class NavierStokes {
   // The largest |u_c - exact_c| over the unknowns of all components (for tests).
   double largest_error(const std::function<Vec3(const Vec3&)>& exact) const;
 
+  // Volume-averaged flow (issue 8; flow/voidage_projection.cpp): the fluid's volume fraction
+  // eps per cell at the end of the coming step (coupling/void_fraction.hpp). From the first call
+  // on, the projection makes the interstitial velocity satisfy the volume-averaged continuity
+  //   (eps^(n+1) - eps^n) / dt + div(eps^(n+1) u^(n+1)) = 0,
+  // by  div(eps grad phi) = (div(eps u*) + (eps^(n+1) - eps^n) / dt) / dt  (Krylov: the operator
+  // changes with eps), eps on a face the mean of its two cells'. The first call takes
+  // eps^n = eps^(n+1). Throws where eps leaves (0, 1]. Collective.
+  void set_voidage(Vec voidage);
+  bool volume_averaged() const { return volume_averaged_; }
+  // The largest |div(eps u) + (eps^(n+1) - eps^n) / dt| over the cells after a step, per cell
+  // volume (the volume-averaged continuity's residual). Collective.
+  double largest_continuity_residual() const;
+
  protected:
   // Between assembling the predictor and solving it: body forces (ibm/) read the explicit
   // predictor u~ = u^n + dt (the step's tendency with the viscous term at u^n), which they may
@@ -146,6 +159,10 @@ class NavierStokes {
   void update_known_next_to(int d, int side);
   void assemble_momentum_matrices();
   void assemble_poisson_matrix();
+  void fill_poisson_matrix(const class LocalField* voidage);
+  // div(eps u) V over a cell (eps = 1 without a voidage), u from the local copies.
+  double volume_flux(const std::array<int, 3>& n, const class LocalField* const u[3],
+                     const class LocalField* voidage) const;
 
   const StaggeredGrid& grid_;
   FlowSettings settings_;
@@ -177,6 +194,8 @@ class NavierStokes {
   double time_ = 0;
   long steps_ = 0;
   double driving_ = 0;
+  bool volume_averaged_ = false;
+  PetscVecHandle voidage_, voidage_old_;  // eps^(n+1) and eps^n, cell centred
 };
 
 }  // namespace shapeflow::flow

@@ -1,5 +1,6 @@
 shapeflow_test(test_flow_unit LABELS unit RANKS 1 LIBRARIES shapeflow_flow SOURCES
   test_navier_stokes.cpp
+  test_voidage_projection.cpp
   les/test_smagorinsky.cpp
   test_channel_statistics.cpp
   test_channel_case.cpp
@@ -8,6 +9,7 @@ shapeflow_test(test_flow_unit LABELS unit RANKS 1 LIBRARIES shapeflow_flow SOURC
 
 shapeflow_test(test_flow_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_flow SOURCES
   test_navier_stokes_mpi.cpp
+  test_voidage_projection.cpp
   test_channel_statistics.cpp
   test_channel_case.cpp
   test_field_output.cpp
