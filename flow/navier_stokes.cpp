@@ -352,11 +352,12 @@ void NavierStokes::predict() {
           for (int d = 0; d < 3; ++d)
             if (!grid_.periodic(d) && (at[d] < 0 || at[d] >= grid_.cells(d))) (*nu_t)(i, j, k) = 0;
         }
+    subgrid_stress_.tabulate(grid_, view, *nu_t);
   }
   // The explicit terms: convection less the sub-grid stress's divergence.
   auto explicit_terms = [&](int c, const std::array<int, 3>& n) {
     const double convection = convection_at(grid_, c, n, view);
-    return nu_t ? convection - subgrid_stress_divergence_at(grid_, c, n, view, *nu_t) : convection;
+    return nu_t ? convection - subgrid_stress_.divergence_at(grid_, c, n) : convection;
   };
   for (int c = 0; c < 3; ++c) {
     PETSC_CHECK(MatMult(momentum_[c], velocity_[c], work_));

@@ -18,6 +18,7 @@
 #include "core/math.hpp"
 #include "core/runtime/petsc_handles.hpp"
 #include "flow/les/subgrid_model.hpp"
+#include "flow/les/subgrid_stress.hpp"
 #include "flow/staggered_grid.hpp"
 
 namespace shapeflow {
@@ -177,6 +178,7 @@ class NavierStokes {
   std::unique_ptr<class FftPoisson> fft_poisson_;  // the direct solver, where it applies
   std::unique_ptr<SubgridModel> subgrid_;          // none in DNS
   PetscVecHandle eddy_viscosity_;                  // nu_SGS at the cell centres (LES)
+  SubgridStress subgrid_stress_;                   // its stresses, tabulated each step
   // The normal velocity on each non-periodic side, over this rank's ghosted range across the
   // side: prescribed, or evolving by the convective outflow condition.
   struct SideValues {

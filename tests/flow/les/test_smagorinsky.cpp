@@ -105,6 +105,52 @@ TEST(SubgridStress, ConstantEddyViscosityGivesItsLaplacianToSecondOrder) {
   EXPECT_LT(order, 2.2);
 }
 
+// The tabulated stresses (each edge's computed once for its four unknowns) against the per-point
+// form, next to walls on a stretched grid with a varying eddy viscosity that vanishes beyond the
+// walls, as the predictor has it: equal to rounding.
+TEST(SubgridStress, TabulatedStressesGiveThePerPointDivergence) {
+  Boundaries b = Boundaries::all_periodic();
+  b.side[1][0] = b.side[1][1] = BoundaryCondition::wall();
+  const StaggeredGrid grid(
+      MPI_COMM_WORLD,
+      {Axis::uniform(0, 1, 6, true), Axis::stretched(0, 1, 0.3, 0.7, 0.05, 1.2),
+       Axis::uniform(0, 0.5, 5, true)},
+      b);
+  NavierStokes flow(grid, {.viscosity = 1e-3, .time_step = 1e-3});
+  flow.set_velocity([](const Vec3& x) {
+    return Vec3(std::sin(6 * x.x()) * x.y() * (1 - x.y()) + x.y(), std::cos(5 * x.z()) * x.y(),
+                std::sin(3 * x.x() + 2 * x.y()));
+  });
+  const Ghosted u(flow);
+  PetscVecHandle eddy;
+  PETSC_CHECK(DMCreateGlobalVector(grid.dm(), eddy.out()));
+  {
+    OwnedField e(grid.dm(), eddy);
+    for_owned(grid, [&](const std::array<int, 3>& n) {
+      const Vec3 x = grid.position(pressure, n[0], n[1], n[2]);
+      e(n[0], n[1], n[2]) = 0.01 * (1 + x.y() * std::cos(4 * x.x()) + x.z());
+    });
+  }
+  LocalField nu(grid.dm(), eddy);
+  const IndexRange& g = grid.ghosted();
+  for (int k = g.begin[2]; k < g.end[2]; ++k)
+    for (int j = g.begin[1]; j < g.end[1]; ++j)
+      for (int i = g.begin[0]; i < g.end[0]; ++i)
+        if (j < 0 || j >= grid.cells(1)) nu(i, j, k) = 0;
+  SubgridStress table;
+  table.tabulate(grid, u.view, nu);
+  double worst = 0, scale = 0;
+  for (int c = 0; c < 3; ++c)
+    for_owned(grid, [&](const std::array<int, 3>& n) {
+      if (grid.boundary_face(c, n[c])) return;
+      const double point = subgrid_stress_divergence_at(grid, c, n, u.view, nu);
+      worst = std::max(worst, std::abs(table.divergence_at(grid, c, n) - point));
+      scale = std::max(scale, std::abs(point));
+    });
+  EXPECT_GT(scale, 0);
+  EXPECT_LT(worst, 1e-13 * scale);
+}
+
 // The model only dissipates: dE/dt gains -integral 2 nu_SGS S:S <= 0. A Taylor-Green vortex
 // loses more energy with it than without, by about that integral.
 TEST(Smagorinsky, TaylorGreenLosesMoreEnergyWithTheModel) {
