@@ -355,8 +355,11 @@ void NavierStokes::predict() {
     subgrid_stress_.tabulate(grid_, view, *nu_t);
   }
   // The explicit terms: convection less the sub-grid stress's divergence.
+  // Volume-averaged flow: u.grad u = div(u u) - u div u, div u no longer zero.
+  if (volume_averaged_) tabulate_divergence(view);
   auto explicit_terms = [&](int c, const std::array<int, 3>& n) {
-    const double convection = convection_at(grid_, c, n, view);
+    double convection = convection_at(grid_, c, n, view);
+    if (volume_averaged_) convection -= non_conservative_correction(c, n, view);
     return nu_t ? convection - subgrid_stress_.divergence_at(grid_, c, n) : convection;
   };
   for (int c = 0; c < 3; ++c) {

@@ -14,6 +14,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/math.hpp"
 #include "core/runtime/petsc_handles.hpp"
@@ -164,6 +165,11 @@ class NavierStokes {
   // div(eps u) V over a cell (eps = 1 without a voidage), u from the local copies.
   double volume_flux(const std::array<int, 3>& n, const class LocalField* const u[3],
                      const class LocalField* voidage) const;
+  // Volume-averaged flow: div u of u^n at the cells around this rank's, and the volume-weighted
+  // V u_c (div u)_face that turns the divergence form of the convection into u.grad u.
+  void tabulate_divergence(const VelocityView& u);
+  double non_conservative_correction(int c, const std::array<int, 3>& n,
+                                     const VelocityView& u) const;
 
   const StaggeredGrid& grid_;
   FlowSettings settings_;
@@ -198,6 +204,7 @@ class NavierStokes {
   double driving_ = 0;
   bool volume_averaged_ = false;
   PetscVecHandle voidage_, voidage_old_;  // eps^(n+1) and eps^n, cell centred
+  std::vector<double> divergence_;        // div u^n over the owned cells and one layer around
 };
 
 }  // namespace shapeflow::flow

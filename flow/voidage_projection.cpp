@@ -96,6 +96,49 @@ void NavierStokes::set_voidage(Vec voidage) {
   PETSC_CHECK(KSPSetOperators(poisson_solver_, poisson_matrix_, poisson_matrix_));
 }
 
+namespace {
+std::size_t layer_index(const IndexRange& o, const std::array<int, 3>& m) {
+  const std::size_t sx = std::size_t(o.size(0) + 2), sy = std::size_t(o.size(1) + 2);
+  return (std::size_t(m[2] - o.begin[2] + 1) * sy + std::size_t(m[1] - o.begin[1] + 1)) * sx +
+         std::size_t(m[0] - o.begin[0] + 1);
+}
+}  // namespace
+
+void NavierStokes::tabulate_divergence(const VelocityView& u) {
+  const IndexRange& o = grid_.owned();
+  divergence_.assign(
+      std::size_t(o.size(0) + 2) * std::size_t(o.size(1) + 2) * std::size_t(o.size(2) + 2), 0.0);
+  std::array<int, 3> m;
+  for (m[2] = o.begin[2] - 1; m[2] <= o.end[2]; ++m[2])
+    for (m[1] = o.begin[1] - 1; m[1] <= o.end[1]; ++m[1])
+      for (m[0] = o.begin[0] - 1; m[0] <= o.end[0]; ++m[0]) {
+        bool inside = true;  // beyond a wall there is no cell
+        for (int d = 0; d < 3; ++d)
+          inside &= grid_.periodic(d) || (m[d] >= 0 && m[d] < grid_.cells(d));
+        if (!inside) continue;
+        double div = 0;
+        for (int d = 0; d < 3; ++d)
+          div += (u[d]->at(shifted(m, d, 1)) - u[d]->at(m)) / grid_.axis(d).width_wrapped(m[d]);
+        divergence_[layer_index(o, m)] = div;
+      }
+}
+
+// On the c-face at n, between cells n - e_c and n: their mean divergence (the one inside at a
+// side, where the face's value is prescribed anyway).
+double NavierStokes::non_conservative_correction(int c, const std::array<int, 3>& n,
+                                                 const VelocityView& u) const {
+  const IndexRange& o = grid_.owned();
+  const std::array<int, 3> below = shifted(n, c, -1);
+  const bool has_below = grid_.periodic(c) || n[c] > 0;
+  const bool has_above = grid_.periodic(c) || n[c] < grid_.cells(c);
+  const double div_below = has_below ? divergence_[layer_index(o, below)] : 0;
+  const double div_above = has_above ? divergence_[layer_index(o, n)] : 0;
+  const double div = has_below && has_above ? 0.5 * (div_below + div_above) : div_below + div_above;
+  double volume = 1;
+  for (int d = 0; d < 3; ++d) volume *= grid_.control_width(c, d, n[d]);
+  return volume * u[c]->at(n) * div;
+}
+
 double NavierStokes::largest_continuity_residual() const {
   LocalField u0(grid_.dm(), velocity_[0]), u1(grid_.dm(), velocity_[1]),
       u2(grid_.dm(), velocity_[2]);

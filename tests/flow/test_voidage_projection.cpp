@@ -2,7 +2,8 @@
 // eps(x) in a periodic box a uniform stream becomes the exact discrete solution of
 // div(eps u) = 0, eps_f u = N / sum_i 1/eps_f(i) (a constant superficial velocity); a random
 // velocity field next to walls on a stretched grid, under a voidage that moves, satisfies the
-// volume-averaged continuity to the solver's tolerance; eps = 1 is the incompressible solver.
+// volume-averaged continuity to the solver's tolerance; eps = 1 is the incompressible solver;
+// steady flow through the slab keeps Bernoulli's pressure (the convection in the form u.grad u).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -121,8 +122,9 @@ TEST_F(VoidageProjection, UnitVoidageIsTheIncompressibleSolver) {
   const StaggeredGrid grid(
       MPI_COMM_WORLD,
       {Axis::uniform(0, 1, 8, true), Axis::uniform(0, 0.5, 8), Axis::uniform(0, 0.5, 4, true)}, b);
-  auto start = [](const Vec3& x) {
-    return Vec3(std::sin(2 * pi * x.x()) * x.y(), 0.2 * std::cos(2 * pi * x.x()), 0.1 * x.y());
+  auto start = [](const Vec3& x) {  // divergence free: the two forms of convection agree
+    const double wall = x.y() * (0.5 - x.y());
+    return Vec3(wall * (1 + 0.3 * std::sin(4 * pi * x.z())), 0, wall * std::sin(2 * pi * x.x()));
   };
   NavierStokes plain(grid, {.viscosity = 1e-2, .time_step = 1e-3}),
       averaged(grid, {.viscosity = 1e-2, .time_step = 1e-3});
@@ -144,6 +146,65 @@ TEST_F(VoidageProjection, UnitVoidageIsTheIncompressibleSolver) {
   std::printf("eps = 1 against the incompressible solver: %.2e of the velocity\n",
               difference / size);
   EXPECT_LT(difference, 1e-8 * size);
+}
+
+// Steady flow through a porous slab: interstitial u = U_s / eps(x), and with no drag Bernoulli's
+// p + u^2/2 constant (u du/dx = -dp/dx). In one dimension the projection leaves u = U_s / eps
+// whatever the predictor did: the momentum balance shows in the pressure. Started at Bernoulli's,
+// a step keeps it to the truncation error, second order in h; the divergence form div(u u)
+// without the u div u correction gives p + u^2 constant instead, an O(1) error.
+double slab_pressure_error(int n) {
+  const double L = 1.0;
+  const StaggeredGrid grid(MPI_COMM_WORLD,
+                           {Axis::uniform(0, L, n, true), Axis::uniform(0, 0.25, 4, true),
+                            Axis::uniform(0, 0.25, 4, true)},
+                           Boundaries::all_periodic());
+  NavierStokes flow(grid, {.viscosity = 1e-9, .time_step = 1e-4});
+  auto voidage = [&](double x) { return 0.7 + 0.2 * std::sin(2 * pi * x / L); };
+  CellVector eps(grid);
+  fill(grid, eps.v, [&](const Vec3& x) { return voidage(x.x()); });
+  // Divergence free as the projection measures it: eps_f u = 1 with eps_f the mean of the two
+  // cells beside the face (otherwise the first projection's correction, over dt, is the pressure).
+  const double h = L / n;
+  flow.set_velocity([&](const Vec3& x) {
+    return Vec3(2 / (voidage(x.x() - 0.5 * h) + voidage(x.x() + 0.5 * h)), 0, 0);
+  });
+  auto bernoulli = [&](double x) { return -0.5 / (voidage(x) * voidage(x)); };
+  flow.set_pressure([&](const Vec3& x) { return bernoulli(x.x()); });
+  flow.set_voidage(eps.v);
+  flow.step();
+  // The pressure less Bernoulli's, less its mean (the level is free), over Bernoulli's range.
+  const OwnedField p(grid.dm(), flow.pressure_field());
+  const IndexRange& o = grid.owned();
+  double sum = 0, count = 0;
+  for (int k = o.begin[2]; k < o.end[2]; ++k)
+    for (int j = o.begin[1]; j < o.end[1]; ++j)
+      for (int i = o.begin[0]; i < o.end[0]; ++i) {
+        sum += p(i, j, k) - bernoulli(grid.axis(0).centre(i));
+        ++count;
+      }
+  double totals[2] = {sum, count};
+  MPI_Allreduce(MPI_IN_PLACE, totals, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  const double mean = totals[0] / totals[1];
+  double worst = 0;
+  for (int k = o.begin[2]; k < o.end[2]; ++k)
+    for (int j = o.begin[1]; j < o.end[1]; ++j)
+      for (int i = o.begin[0]; i < o.end[0]; ++i)
+        worst = std::max(worst, std::abs(p(i, j, k) - bernoulli(grid.axis(0).centre(i)) - mean));
+  MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return worst / (bernoulli(0.25) - bernoulli(0.75));  // eps 0.9 and 0.5
+}
+
+TEST_F(VoidageProjection, SteadyFlowThroughAPorousSlabKeepsBernoulli) {
+  const double coarse = slab_pressure_error(16), fine = slab_pressure_error(32);
+  const double order = std::log2(coarse / fine);
+  std::printf(
+      "porous slab: pressure off Bernoulli's by %.3e (16), %.3e (32) of its range, order "
+      "%.2f\n",
+      coarse, fine, order);
+  // 3.6% and 1.0% of the range here; the divergence form alone stays at 52% and 58%.
+  EXPECT_LT(fine, 0.015);
+  EXPECT_GT(order, 1.8);
 }
 
 TEST_F(VoidageProjection, RefusesAVoidageOutsideZeroToOne) {
