@@ -42,9 +42,11 @@ double HardCollisions::resolve(const Step& s, const std::vector<NeighbourPair>& 
     const Vec3 n = (d + t * w).normalized();
     const Vec3 arm_a = s.subs.arm[a] + t * s.omega_world[i].cross(s.subs.arm[a]);
     const Vec3 arm_b = s.subs.arm[b] + t * s.omega_world[j].cross(s.subs.arm[b]);
-    Candidate c{p.id[i], p.id[j], t, i, j, n, arm_a - ra * n, arm_b + rb * n};
+    Candidate c{p.id[i], p.id[j], s.subs.key[a],  s.subs.key[b], t, i,
+                j,       n,       arm_a - ra * n, arm_b + rb * n};
     if (c.first_id > c.second_id) {
       std::swap(c.first_id, c.second_id);
+      std::swap(c.first_key, c.second_key);
       std::swap(c.i, c.j);
       std::swap(c.arm_i, c.arm_j);
       c.normal = -c.normal;
@@ -56,7 +58,10 @@ double HardCollisions::resolve(const Step& s, const std::vector<NeighbourPair>& 
   std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& x, const Candidate& y) {
     if (x.first_id != y.first_id) return x.first_id < y.first_id;
     if (x.second_id != y.second_id) return x.second_id < y.second_id;
-    return x.time < y.time;
+    if (x.time != y.time) return x.time < y.time;
+    // Ties (a symmetric clump) by the sub-spheres' keys, not by the neighbour list's order.
+    if (x.first_key != y.first_key) return x.first_key < y.first_key;
+    return x.second_key < y.second_key;
   });
   candidates_.erase(std::unique(candidates_.begin(), candidates_.end(),
                                 [](const Candidate& x, const Candidate& y) {

@@ -54,7 +54,8 @@ class HardCollisions {
 
  private:
   struct Candidate {
-    std::int64_t first_id, second_id;  // the smaller particle id first: the same on every rank
+    std::int64_t first_id, second_id;    // the smaller particle id first: the same on every rank
+    std::int64_t first_key, second_key;  // their sub-spheres (SubSpheres::key)
     double time;
     int i, j;  // particles; n points from j to i at the contact
     Vec3 normal, arm_i, arm_j;
