@@ -354,9 +354,9 @@ void NavierStokes::predict() {
         }
     subgrid_stress_.tabulate(grid_, view, *nu_t);
   }
-  // The explicit terms: convection less the sub-grid stress's divergence.
   // Volume-averaged flow: u.grad u = div(u u) - u div u, div u no longer zero.
   if (volume_averaged_) tabulate_divergence(view);
+  // The explicit terms: convection less the sub-grid stress's divergence.
   auto explicit_terms = [&](int c, const std::array<int, 3>& n) {
     double convection = convection_at(grid_, c, n, view);
     if (volume_averaged_) convection -= non_conservative_correction(c, n, view);
