@@ -1,9 +1,16 @@
 #include "coupling/grid_fluid.hpp"
 
+#include "coupling/interpolation/trilinear.hpp"
+
 namespace shapeflow::coupling {
 
-GridFluid::GridFluid(const flow::NavierStokes& flow, const Interpolation& scheme, double density)
+GridFluid::GridFluid(const flow::NavierStokes& flow, const Interpolation& scheme, double density,
+                     Vec voidage)
     : grid_(flow.grid()), scheme_(scheme), density_(density) {
+  if (voidage) {  // beyond a wall, the inside cell's (as the pressure's ghosts)
+    voidage_ = std::make_unique<flow::LocalField>(grid_.dm(), voidage);
+    flow.fill_boundary_ghosts(flow::pressure, *voidage_);
+  }
   for (int c = 0; c < 3; ++c)
     fields_[std::size_t(c)] = std::make_unique<flow::LocalField>(grid_.dm(), flow.velocity(c));
   fields_[3] = std::make_unique<flow::LocalField>(grid_.dm(), flow.pressure_field());
@@ -23,6 +30,7 @@ FluidAtParticle GridFluid::at(const Vec3& x) const {
   for (int d = 0; d < 3; ++d)
     f.pressure_gradient(d) =
         density_ * scheme_.derivative(grid_, flow::pressure, *fields_[3], x, d);
+  if (voidage_) f.voidage = TrilinearInterpolation().value(grid_, flow::pressure, *voidage_, x);
   return f;
 }
 

@@ -3,7 +3,8 @@
 // the paper's section 5): each velocity component and its derivatives by the chosen scheme on its
 // own nodes, the vorticity from them, and the pressure gradient (the solver's pressure is per unit
 // density: times the fluid density). Holds ghosted copies of the fields, taken at construction
-// (collective): build one per fluid step.
+// (collective): build one per fluid step. In volume-averaged flow the voidage around the particle
+// comes from the cell field, trilinear (a convex combination: it stays in (0, 1]).
 #include <array>
 #include <memory>
 
@@ -15,7 +16,9 @@ namespace shapeflow::coupling {
 
 class GridFluid {
  public:
-  GridFluid(const flow::NavierStokes& flow, const Interpolation& scheme, double density);
+  // `voidage`: per cell (a global vector), or nullptr in a dilute flow (eps = 1).
+  GridFluid(const flow::NavierStokes& flow, const Interpolation& scheme, double density,
+            Vec voidage = nullptr);
   // At a point of this rank's cells.
   FluidAtParticle at(const Vec3& x) const;
 
@@ -24,6 +27,7 @@ class GridFluid {
   const Interpolation& scheme_;
   double density_;
   std::array<std::unique_ptr<flow::LocalField>, 4> fields_;  // u, v, w, p
+  std::unique_ptr<flow::LocalField> voidage_;
 };
 
 }  // namespace shapeflow::coupling

@@ -13,9 +13,19 @@ namespace shapeflow::coupling {
 
 using FluidSampler = std::function<FluidAtParticle(const Vec3& position)>;
 
+// What the fluid's side of two-way coupling needs of each particle's loads (same order as the
+// particles): the drag as beta (u - v), beta = F_D . (u - v) / |u - v|^2 (kg/s; 0 at no slip), and
+// the rest of the force less the pressure-gradient force (which volume-averaged flow's model A
+// leaves in the fluid's own -eps grad p).
+struct DragSplit {
+  std::vector<double> beta;
+  std::vector<Vec3> other_force;
+};
+
 // `models[t]` for particle type t (nullptr: no fluid loads on that type).
 void set_hydrodynamic_loads(dem::DemSystem& system,
                             const std::vector<const HydrodynamicModel*>& models,
-                            const FluidSampler& fluid, correlations::RangeCounters& counters);
+                            const FluidSampler& fluid, correlations::RangeCounters& counters,
+                            DragSplit* split = nullptr);
 
 }  // namespace shapeflow::coupling

@@ -33,6 +33,11 @@ void CoupledFlow::add_body_forcing() {
   for (int c = 0; c < 3; ++c) add_acceleration(c, source_->acceleration(c));
 }
 
+void CoupledFlow::apply_implicit_forcing() {
+  if (!source_) return;
+  for (int c = 0; c < 3; ++c) source_->relax(c, velocity(c), settings().time_step);
+}
+
 PointParticleCoupling::PointParticleCoupling(
     CoupledFlow& flow, dem::DemSystem& dem,
     std::vector<std::shared_ptr<const HydrodynamicModel>> models, CouplingMode mode,
@@ -58,9 +63,43 @@ PointParticleCoupling::PointParticleCoupling(
   if (mode != CouplingMode::one_way) flow.set_source(&source_);
 }
 
+void PointParticleCoupling::enable_volume_averaging(const VolumeAveraging& settings) {
+  if (mode_ == CouplingMode::one_way)
+    throw Error("volume-averaged coupling needs two-way or four-way coupling");
+  void_fraction_ = std::make_unique<VoidFraction>(flow_.grid(), settings.kernel_half_width,
+                                                  settings.minimum_voidage);
+  update_void_fraction();  // the start's voidage: eps^n = eps^(n+1) on the first step
+}
+
+void PointParticleCoupling::update_void_fraction() {
+  void_fraction_->clear();
+  const dem::Particles& p = dem_.particles;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    void_fraction_->add_particle(dem_.types()[std::size_t(p.type[i])], p.position[i],
+                                 p.orientation[i]);
+  void_fraction_->assemble();
+  flow_.set_voidage(void_fraction_->voidage());
+}
+
 void PointParticleCoupling::set_loads(const GridFluid& fluid) {
   set_hydrodynamic_loads(
-      dem_, model_pointers_, [&](const Vec3& x) { return fluid.at(x); }, counters_);
+      dem_, model_pointers_, [&](const Vec3& x) { return fluid.at(x); }, counters_,
+      void_fraction_ ? &drag_split_ : nullptr);
+}
+
+// This sub-step's share of the reactions: the whole force in dilute flow; in volume-averaged flow
+// the drag implicit at the particle's current velocity and the rest but the pressure's explicit.
+void PointParticleCoupling::spread_reactions() {
+  const dem::Particles& p = dem_.particles;
+  const double share = 1.0 / sub_steps_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!void_fraction_) {
+      source_.add_reaction(*scheme_, p.position[i], p.external_force[i] * share);
+      continue;
+    }
+    source_.add_reaction(*scheme_, p.position[i], drag_split_.other_force[i] * share);
+    source_.add_implicit_drag(*scheme_, p.position[i], drag_split_.beta[i] * share, p.velocity[i]);
+  }
 }
 
 void PointParticleCoupling::step() {
@@ -68,22 +107,20 @@ void PointParticleCoupling::step() {
   double dem_seconds = 0;
   const bool two_way = mode_ != CouplingMode::one_way;
   {
-    const GridFluid fluid(flow_, *scheme_, density_);  // the fluid at t^n, frozen over the step
+    // The fluid at t^n (its voidage too), frozen over the step.
+    const GridFluid fluid(flow_, *scheme_, density_, flow_.voidage());
     if (two_way) source_.clear();
     for (int s = 0; s < sub_steps_; ++s) {
       if (s % loads_every_ == 0) set_loads(fluid);
-      if (two_way) {
-        const dem::Particles& p = dem_.particles;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-          source_.add_reaction(*scheme_, p.position[i], p.external_force[i] / sub_steps_);
-        }
-      }
+      if (two_way) spread_reactions();
+      if (hold_particles_) continue;
       const double dem_started = MPI_Wtime();
       dem_.step();
       dem_seconds += MPI_Wtime() - dem_started;
     }
-    if (two_way) source_.assemble();
   }
+  if (void_fraction_ && !hold_particles_) update_void_fraction();
+  if (two_way) source_.assemble(flow_.voidage());
   const double fluid_started = MPI_Wtime();
   timings_.dem += dem_seconds;
   timings_.coupling += fluid_started - started - dem_seconds;

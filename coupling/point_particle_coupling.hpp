@@ -11,6 +11,13 @@
 // One-way: the particles feel the fluid, not the other way round, and pass through each other;
 // two-way adds the reaction; four-way adds the particle-particle collisions of the DEM (walls
 // collide in every mode).
+// Volume-averaged CFD/DEM (issue 8, enable_volume_averaging): before the fluid's step the void
+// fraction of the particles' new positions (coupling/void_fraction.hpp) goes to the flow
+// solver's continuity (flow/navier_stokes.hpp, set_voidage); the particles see the voidage of the
+// step's start around them (their drag law's eps); the fluid feels each drag semi-implicitly (its
+// beta (u - v) relaxed at the end of the predictor, stable at any fluid time step) and the rest
+// of the force but the pressure-gradient force explicitly, over eps V (model A of Zhou et al.
+// 2010: the fluid's own -eps grad p carries the pressure's share).
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +25,8 @@
 #include "coupling/forces/hydrodynamic_model.hpp"
 #include "coupling/interpolation/interpolation.hpp"
 #include "coupling/momentum_source.hpp"
+#include "coupling/particle_loads.hpp"
+#include "coupling/void_fraction.hpp"
 #include "dem/system.hpp"
 #include "flow/navier_stokes.hpp"
 
@@ -36,9 +45,15 @@ class CoupledFlow final : public flow::NavierStokes {
 
  protected:
   void add_body_forcing() override;
+  void apply_implicit_forcing() override;
 
  private:
   const MomentumSource* source_ = nullptr;
+};
+
+struct VolumeAveraging {
+  double kernel_half_width = 0;  // b of the void fraction's kernel, m
+  double minimum_voidage = 0.2;
 };
 
 struct CouplingTimings {  // wall-clock seconds on this rank, summed over the steps
@@ -53,8 +68,14 @@ class PointParticleCoupling {
                         std::vector<std::shared_ptr<const HydrodynamicModel>> models,
                         CouplingMode mode, InterpolationPtr scheme, double fluid_density,
                         double load_interval);
+  // Volume-averaged flow from the next step on (two-way and four-way only). Collective.
+  void enable_volume_averaging(const VolumeAveraging& settings);
+  // A fixed bed: the particles feel the fluid but hold their place (the DEM does not step).
+  void hold_particles(bool hold) { hold_particles_ = hold; }
   // One fluid step (with its DEM sub-steps). Collective.
   void step();
+  // The void fraction of the particles' positions (nullptr unless volume-averaged).
+  const VoidFraction* void_fraction() const { return void_fraction_.get(); }
 
   int sub_steps() const { return sub_steps_; }
   int sub_steps_per_load() const { return loads_every_; }
@@ -66,6 +87,8 @@ class PointParticleCoupling {
 
  private:
   void set_loads(const class GridFluid& fluid);
+  void spread_reactions();
+  void update_void_fraction();  // from the particles' positions; then set_voidage. Collective.
 
   CoupledFlow& flow_;
   dem::DemSystem& dem_;
@@ -76,6 +99,9 @@ class PointParticleCoupling {
   double density_;
   int sub_steps_ = 1, loads_every_ = 1;
   MomentumSource source_;
+  std::unique_ptr<VoidFraction> void_fraction_;
+  DragSplit drag_split_;
+  bool hold_particles_ = false;
   correlations::RangeCounters counters_;
   CouplingTimings timings_;
 };

@@ -32,7 +32,7 @@ VoidFraction::VoidFraction(const flow::StaggeredGrid& grid, double half_width,
         "void fraction: the kernel's half-width {:.4g} m is narrower than the widest cell ({:.4g} "
         "m); it must be wider than a cell",
         half_width, widest));
-  if (half_width > 2 * narrowest)
+  if (half_width > 2 * narrowest * (1 + 1e-9))
     throw InputError(fmt::format(
         "void fraction: the kernel's half-width {:.4g} m reaches beyond two of the narrowest cells "
         "({:.4g} m), the ghost layers a rank holds; use a more uniform grid or a narrower kernel",
@@ -92,7 +92,10 @@ VoidFraction::Weights VoidFraction::weights(int d, double x) const {
   std::array<int, 16> target{};
   std::array<double, 16> share{};
   int entries = 0;
-  const int first = cell_of(x - b), last = cell_of(x + b);
+  // A sliver of 1e-9 b at either end carries a weight of order 1e-27 (k vanishes there to third
+  // order) and is left out, so that b = two cells never reaches a third through rounding.
+  const double reach = b * (1 - 1e-9);
+  const int first = cell_of(x - reach), last = cell_of(x + reach);
   for (int i = first; i <= last; ++i) {
     int t = i;
     if (!grid_.periodic(d)) {

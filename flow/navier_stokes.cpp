@@ -413,7 +413,11 @@ void NavierStokes::predict() {
     }
     velocity_reports_[c] = solve(momentum_solver_[c], rhs_[c], velocity_[c], "velocity", steps_);
   }
-  timings_.momentum += MPI_Wtime() - started - (forcing_ended - forcing_started);
+  const double implicit_started = MPI_Wtime();
+  apply_implicit_forcing();
+  const double implicit_seconds = MPI_Wtime() - implicit_started;
+  timings_.forcing += implicit_seconds;
+  timings_.momentum += MPI_Wtime() - started - (forcing_ended - forcing_started) - implicit_seconds;
 }
 
 void NavierStokes::add_forcing(int c, Vec velocity_increment) {

@@ -131,6 +131,8 @@ class NavierStokes {
   // eps^n = eps^(n+1). Throws where eps leaves (0, 1]. Collective.
   void set_voidage(Vec voidage);
   bool volume_averaged() const { return volume_averaged_; }
+  // The voidage of the last set_voidage (the current step's start after a step); nullptr before.
+  Vec voidage() const { return volume_averaged_ ? Vec(voidage_) : nullptr; }
   // The largest |div(eps u) + (eps^(n+1) - eps^n) / dt| over the cells after a step, per cell
   // volume (the volume-averaged continuity's residual). Collective.
   double largest_continuity_residual() const;
@@ -140,6 +142,10 @@ class NavierStokes {
   // predictor u~ = u^n + dt (the step's tendency with the viscous term at u^n), which they may
   // change as scratch, and add their forcing with add_forcing. The default adds nothing.
   virtual void add_body_forcing() {}
+  // After the predictor's solve, before the projection: forcing that acts implicitly on u*
+  // (the semi-implicit drag of dense suspensions, coupling/momentum_source.hpp) changes
+  // velocity(c) in place. The default changes nothing.
+  virtual void apply_implicit_forcing() {}
   Vec explicit_predictor(int c) const { return explicit_[c]; }
   // Adds to component c's predictor the forcing that changes the velocity by
   // `velocity_increment` over one step.

@@ -3,7 +3,8 @@ shapeflow_test(test_coupling_unit LABELS unit RANKS 1 LIBRARIES shapeflow_coupli
   test_grid_fluid.cpp
   test_momentum_source.cpp
   test_void_fraction.cpp
-  test_point_particle_coupling.cpp)
+  test_point_particle_coupling.cpp
+  test_fixed_bed.cpp)
 
 shapeflow_test(test_coupling_forces LABELS unit LIBRARIES shapeflow_coupling SOURCES
   forces/test_correlation_loads.cpp
@@ -16,4 +17,10 @@ shapeflow_test(test_coupling_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_couplin
   test_grid_fluid.cpp
   test_momentum_source.cpp
   test_void_fraction.cpp
-  test_point_particle_coupling.cpp)
+  test_point_particle_coupling.cpp
+  test_fixed_bed.cpp)
+
+# Volume-averaged coupling through a distributor, run to steady state (5 minutes on 1 rank).
+shapeflow_test(test_coupling_validation LABELS validation RANKS 1 TIMEOUT 1800
+  LIBRARIES shapeflow_coupling
+  SOURCES test_terminal_settling.cpp)

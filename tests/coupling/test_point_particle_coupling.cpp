@@ -13,14 +13,13 @@
 #include "correlations/correlation.hpp"
 #include "coupling/forces/correlation_loads.hpp"
 #include "coupling/point_particle_coupling.hpp"
+#include "tests/coupling/coupling_fixtures.hpp"
 
 namespace shapeflow::coupling {
 namespace {
 
 constexpr double rho_f = 1.2, nu = 1e-4;  // a viscous gas: particle Re about 1
 constexpr double d = 1e-3, rho_p = 1000;
-const dem::Material glass{
-    .youngs_modulus = 1e6, .poisson_ratio = 0.25, .restitution = 0.9, .friction = 0.3};
 
 flow::StaggeredGrid periodic_box(int n) {
   return flow::StaggeredGrid(
@@ -30,36 +29,10 @@ flow::StaggeredGrid periodic_box(int n) {
       flow::Boundaries::all_periodic());
 }
 
-dem::Domain box_of(const flow::StaggeredGrid& grid) {
-  dem::Domain domain;
-  for (int d = 0; d < 3; ++d) {
-    domain.lower(d) = grid.axis(d).lower();
-    domain.upper(d) = grid.axis(d).upper();
-    domain.periodic[std::size_t(d)] = true;
-  }
-  return domain;
-}
-
-// Spheres on every rank (the same, from one seed), each rank keeping those in its cells.
+// Spheres of diameter d and density rho_p on every rank (the same), each rank keeping its own.
 std::unique_ptr<dem::DemSystem> spheres(const flow::StaggeredGrid& grid, double dt, bool collisions,
                                         const std::vector<Vec3>& x, const std::vector<Vec3>& v) {
-  std::vector<dem::ParticleType> types{dem::make_particle_type("s", Sphere(d / 2), 1, rho_p, 0)};
-  dem::DemSettings settings;
-  settings.time_step = dt;
-  settings.particle_collisions = collisions;
-  const dem::Domain domain = box_of(grid);
-  auto s = std::make_unique<dem::DemSystem>(types, std::vector<dem::Material>{glass},
-                                            std::vector<dem::Wall>{}, domain,
-                                            dem::make_normal_model("hertz_damped"),
-                                            dem::make_rotation_integrator("seelen_2016"), settings);
-  for (std::size_t i = 0; i < x.size(); ++i) s->particles.add(std::int64_t(i), 0, x[i], v[i]);
-  std::array<std::vector<double>, 3> faces;
-  for (int k = 0; k < 3; ++k)
-    for (int i = 0; i <= grid.cells(k); ++i) faces[std::size_t(k)].push_back(grid.axis(k).face(i));
-  s->distribute(dem::Decomposition::from_dmda(MPI_COMM_WORLD, grid.dm(), domain, faces));
-  s->particles.enable_external_loads();
-  s->initialise();
-  return s;
+  return test::sphere_system(grid, d, rho_p, dt, collisions, x, v);
 }
 
 std::vector<std::shared_ptr<const HydrodynamicModel>> sphere_model(const std::string& source) {
