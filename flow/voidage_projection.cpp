@@ -14,14 +14,15 @@
 namespace shapeflow::flow {
 
 namespace {
-// eps on the face between cell n and its neighbour at n + offset: the mean of the two (a wall's
-// side: the inside cell's, where no flux passes anyway).
+// eps on the face between cell n and its neighbour at n + offset: the mean of the two. On a side
+// 1: an inflow's velocity is the superficial one (a distributor's gas enters whatever particles
+// rest on it), the outflow's flux then balances it, and through a wall nothing passes anyway.
 double face_voidage(const StaggeredGrid& grid, const LocalField& eps, const std::array<int, 3>& n,
                     const std::array<int, 3>& offset) {
   std::array<int, 3> m = n;
   for (int d = 0; d < 3; ++d) {
     m[d] += offset[d];
-    if (!grid.periodic(d) && (m[d] < 0 || m[d] >= grid.cells(d))) return eps.at(n);
+    if (!grid.periodic(d) && (m[d] < 0 || m[d] >= grid.cells(d))) return 1.0;
   }
   return 0.5 * (eps.at(n) + eps.at(m));
 }

@@ -77,6 +77,44 @@ TEST_F(VoidageProjection, UniformStreamThroughAPorousSlabKeepsItsSuperficialVelo
   EXPECT_LT(flow.largest_continuity_residual(), 1e-6);  // per cell, against |u| / h = 16
 }
 
+// A bed resting on a distributor: the inflow's velocity is superficial, so every plane carries
+// the inflow's flux however dense the cells next to it are (eps 0.4 there), and the outflow gives
+// it back.
+TEST_F(VoidageProjection, ABedOnTheDistributorPassesTheInflowsSuperficialFlux) {
+  const int n = 16;
+  Boundaries sides = Boundaries::all_periodic();
+  const double inflow = 0.9;
+  sides.side[1][0] = BoundaryCondition::inflow(Vec3(0, inflow, 0));
+  sides.side[1][1] = BoundaryCondition::outflow(Vec3(0, inflow, 0));
+  const StaggeredGrid grid(MPI_COMM_WORLD,
+                           {Axis::uniform(0, 0.25, 4, true), Axis::uniform(0, 1, n, false),
+                            Axis::uniform(0, 0.25, 4, true)},
+                           sides);
+  NavierStokes flow(grid, {.viscosity = 1e-3, .time_step = 1e-3});
+  flow.set_velocity([&](const Vec3&) { return Vec3(0, inflow, 0); });
+  CellVector eps(grid);
+  auto voidage = [](double y) { return y < 0.5 ? 0.4 + 0.2 * y : 1.0; };  // a bed on the bottom
+  fill(grid, eps.v, [&](const Vec3& x) { return voidage(x.y()); });
+  flow.set_voidage(eps.v);
+  for (int s = 0; s < 3; ++s) flow.step();
+  // eps on face j: the mean of cells j - 1 and j; 1 on the sides.
+  auto face_eps = [&](int j) {
+    if (j == 0 || j == n) return 1.0;
+    return 0.5 * (voidage(grid.axis(1).centre(j - 1)) + voidage(grid.axis(1).centre(j)));
+  };
+  const OwnedField v(grid.dm(), flow.velocity(1));
+  const IndexRange& o = grid.owned();
+  double worst = 0;
+  for (int k = o.begin[2]; k < o.end[2]; ++k)
+    for (int j = o.begin[1]; j < o.end[1]; ++j)
+      for (int i = o.begin[0]; i < o.end[0]; ++i)
+        worst = std::max(worst, std::abs(face_eps(j) * v(i, j, k) - inflow));
+  MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  std::printf("superficial velocity %.3f m/s on every plane to %.2e\n", inflow, worst);
+  EXPECT_LT(worst, 1e-7 * inflow);
+  EXPECT_LT(flow.largest_continuity_residual(), 1e-6);
+}
+
 TEST_F(VoidageProjection, MovingVoidageNextToWallsSatisfiesTheVolumeAveragedContinuity) {
   Boundaries b = Boundaries::all_periodic();
   b.side[1][0] = b.side[1][1] = BoundaryCondition::wall();
