@@ -20,7 +20,8 @@ shapeflow_test(test_coupling_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_couplin
   test_point_particle_coupling.cpp
   test_fixed_bed.cpp)
 
-# Volume-averaged coupling through a distributor, run to steady state (5 minutes on 1 rank).
+# Volume-averaged coupling through a distributor: one sphere hovering (5 minutes on 1 rank), a
+# small bed's pressure-drop sweep.
 shapeflow_test(test_coupling_validation LABELS validation RANKS 1 TIMEOUT 1800
   LIBRARIES shapeflow_coupling
-  SOURCES test_terminal_settling.cpp)
+  SOURCES test_terminal_settling.cpp test_minimum_fluidisation.cpp)

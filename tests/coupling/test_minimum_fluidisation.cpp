@@ -1,0 +1,181 @@
+// The minimum fluidization velocity of a small bed of the fluidized bed's spheres (issue 8: within
+// 10% of the Ergun / Wen-Yu estimate), from a pressure drop against velocity sweep, as it is
+// measured: 1215 spheres of 1.545 mm, 1150 kg/m^3 poured onto a distributor (16 x 16 mm, periodic
+// sideways), settled by the DEM; then air through them at superficial velocities below U_mf (the
+// fixed bed's branch, fitted by a U + b U^2) and above it (the fluidized plateau, the bed's weight
+// per area). U_mf is where the fitted branch reaches the weight. The drag is the Ergun/Wen-Yu law,
+// so the references are Ergun's equation at the bed's own voidage eps (from its height, as
+// experiments measure eps_mf: Kunii & Levenspiel 1991, ch. 3),
+//   150 mu (1 - eps)^2 U / (eps^3 d^2) + 1.75 rho (1 - eps) U^2 / (eps^3 d) = (1 - eps) (rho_p -
+//   rho) g,
+// and Wen & Yu 1966's correlation Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7, which stands for a
+// typical eps_mf (about 0.4); both are printed, the first is held to 10%, the second reported.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/shapes/primitives.hpp"
+#include "correlations/correlation.hpp"
+#include "correlations/voidage/voidage_law.hpp"
+#include "coupling/forces/correlation_loads.hpp"
+#include "coupling/point_particle_coupling.hpp"
+#include "flow/field_access.hpp"
+#include "tests/coupling/coupling_fixtures.hpp"
+
+namespace shapeflow::coupling {
+namespace {
+
+constexpr double rho_f = 1.2, mu = 1.8e-5, g = 9.81;
+constexpr double d = 1.545e-3, rho_p = 1150;
+constexpr double h = 2e-3;               // cells; the kernel two of them
+constexpr int across = 8, up = 24;       // 16 x 48 x 16 mm
+constexpr int per_row = 9, layers = 15;  // 1215 spheres
+
+flow::StaggeredGrid bed_grid(double inflow) {
+  flow::Boundaries sides = flow::Boundaries::all_periodic();
+  sides.side[1][0] = flow::BoundaryCondition::inflow(Vec3(0, inflow, 0));
+  sides.side[1][1] = flow::BoundaryCondition::outflow(Vec3(0, inflow, 0));
+  return flow::StaggeredGrid(
+      MPI_COMM_WORLD,
+      {flow::Axis::uniform(0, across * h, across, true), flow::Axis::uniform(0, up * h, up, false),
+       flow::Axis::uniform(0, across * h, across, true)},
+      sides);
+}
+
+// Spheres on a loose, shaken lattice, then settled onto the distributor (a wall for the DEM).
+std::unique_ptr<dem::DemSystem> poured_bed(const flow::StaggeredGrid& grid, double dt) {
+  const dem::Material beads{
+      .youngs_modulus = 5e6, .poisson_ratio = 0.33, .restitution = 0.3, .friction = 0.3};
+  std::vector<dem::ParticleType> types{dem::make_particle_type("s", Sphere(d / 2), 1, rho_p, 0)};
+  dem::DemSettings settings;
+  settings.time_step = dt;
+  settings.gravity = Vec3(0, -g, 0);
+  const dem::Domain domain = test::box_of(grid);
+  std::vector<dem::Wall> walls = dem::box_walls(domain.lower, domain.upper, {true, false, true}, 0);
+  auto s = std::make_unique<dem::DemSystem>(types, std::vector<dem::Material>{beads}, walls, domain,
+                                            dem::make_normal_model("hertz_damped"),
+                                            dem::make_rotation_integrator("seelen_2016"), settings);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> shake(-0.05 * d, 0.05 * d);
+  const double spacing = across * h / per_row;  // 1.15 d
+  std::int64_t id = 0;
+  for (int l = 0; l < layers; ++l)
+    for (int k = 0; k < per_row; ++k)
+      for (int i = 0; i < per_row; ++i) {
+        const Vec3 x((i + 0.5) * spacing + shake(random), d + l * spacing + shake(random),
+                     (k + 0.5) * spacing + shake(random));
+        s->particles.add(id++, 0, x, Vec3::Zero());
+      }
+  std::array<std::vector<double>, 3> faces;
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i <= grid.cells(k); ++i) faces[std::size_t(k)].push_back(grid.axis(k).face(i));
+  s->distribute(dem::Decomposition::from_dmda(MPI_COMM_WORLD, grid.dm(), domain, faces));
+  s->particles.enable_external_loads();
+  s->initialise();
+  return s;
+}
+
+// The plane averages of the pressure (kinematic) in the lowest and the highest cells, times rho.
+double pressure_drop(const flow::NavierStokes& flow) {
+  const flow::StaggeredGrid& grid = flow.grid();
+  const flow::OwnedField p(grid.dm(), flow.pressure_field());
+  const flow::IndexRange& o = grid.owned();
+  double sums[4] = {0, 0, 0, 0};
+  for (int k = o.begin[2]; k < o.end[2]; ++k)
+    for (int i = o.begin[0]; i < o.end[0]; ++i) {
+      if (o.begin[1] == 0) sums[0] += p(i, 0, k), sums[1] += 1;
+      if (o.end[1] == up) sums[2] += p(i, up - 1, k), sums[3] += 1;
+    }
+  MPI_Allreduce(MPI_IN_PLACE, sums, 4, MPI_DOUBLE, MPI_SUM, grid.comm());
+  const double span = grid.axis(1).centre(up - 1) - grid.axis(1).centre(0);
+  return rho_f * (sums[0] / sums[1] - sums[2] / sums[3] - g * span);  // less the gas's weight
+}
+
+// The bed's height (the highest sphere's top) and voidage below it.
+std::pair<double, double> bed_height_and_voidage(const dem::DemSystem& dem, int spheres) {
+  double top = 0;
+  for (std::size_t i = 0; i < dem.particles.size(); ++i)
+    top = std::max(top, dem.particles.position[i].y() + d / 2);
+  MPI_Allreduce(MPI_IN_PLACE, &top, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  const double area = across * h * across * h;
+  return {top, 1 - spheres * pi * d * d * d / 6 / (area * top)};
+}
+
+// Runs the bed at superficial velocity U for `duration`, the pressure drop averaged over the
+// second half.
+double run_stage(dem::DemSystem& dem, double inflow, double duration) {
+  const auto grid = bed_grid(inflow);
+  flow::FlowSettings settings;
+  settings.viscosity = mu / rho_f;
+  settings.time_step = 1e-4;
+  settings.viscous = flow::FlowSettings::Viscous::explicit_ab2;
+  settings.body_force = Vec3(0, -g, 0);
+  CoupledFlow flow(grid, settings);
+  flow.set_velocity([&](const Vec3&) { return Vec3(0, inflow, 0); });
+  std::vector<std::shared_ptr<const HydrodynamicModel>> models{std::make_shared<CorrelationLoads>(
+      correlations::open_correlation("schiller-naumann"), PointParticleShape{.d_eq = d},
+      FluidProperties{rho_f, mu}, false, correlations::make_voidage_law("ergun-wen-yu"))};
+  PointParticleCoupling coupling(flow, dem, models, CouplingMode::four_way,
+                                 make_interpolation("trilinear"), rho_f, 0.0);
+  coupling.enable_volume_averaging({.kernel_half_width = 2 * h, .minimum_voidage = 0.2});
+  const int steps = int(std::lround(duration / settings.time_step));
+  double sum = 0;
+  int samples = 0;
+  for (int n = 0; n < steps; ++n) {
+    coupling.step();
+    if (2 * n >= steps) sum += pressure_drop(flow), ++samples;
+  }
+  return sum / samples;
+}
+
+TEST(MinimumFluidisation, PressureDropSweepGivesErgunsMinimumFluidisationVelocity) {
+  const double dem_dt = 1e-5;  // a tenth of the Hertz contact time at 0.3 m/s
+  const auto settle_grid = bed_grid(0.1);
+  auto dem = poured_bed(settle_grid, dem_dt);
+  for (int n = 0; n < 25000; ++n) dem->step();  // 0.25 s: poured and at rest
+  const int spheres = layers * per_row * per_row;
+  const auto [height, eps] = bed_height_and_voidage(*dem, spheres);
+  const double area = across * h * across * h;
+  const double weight = spheres * (rho_p - rho_f) * pi * d * d * d / 6 * g / area;  // Pa
+  const double ke = dem->energies().translational;
+  std::printf("settled: height %.2f mm, voidage %.3f, weight %.1f Pa, kinetic energy %.1e J\n",
+              1e3 * height, eps, weight, ke);
+
+  // The fixed bed's branch, then the plateau.
+  const std::vector<double> fixed{0.15, 0.25, 0.35};
+  std::vector<double> drop;
+  for (double u : fixed) {
+    drop.push_back(run_stage(*dem, u, 0.05));
+    std::printf("U %.2f m/s: dp %.1f Pa (%.3f of the weight)\n", u, drop.back(),
+                drop.back() / weight);
+  }
+  // Least squares of dp = a U + b U^2 through the three points.
+  double s22 = 0, s23 = 0, s33 = 0, r2 = 0, r3 = 0;
+  for (std::size_t i = 0; i < fixed.size(); ++i) {
+    const double u = fixed[i];
+    s22 += u * u, s23 += u * u * u, s33 += u * u * u * u;
+    r2 += u * drop[i], r3 += u * u * drop[i];
+  }
+  const double det = s22 * s33 - s23 * s23;
+  const double a = (r2 * s33 - r3 * s23) / det, b = (s22 * r3 - s23 * r2) / det;
+  const double u_mf = (-a + std::sqrt(a * a + 4 * b * weight)) / (2 * b);
+  const double fluidised = run_stage(*dem, 0.8, 0.3);
+  std::printf("U 0.80 m/s: dp %.1f Pa (%.3f of the weight)\n", fluidised, fluidised / weight);
+
+  // Ergun at the bed's voidage: A U + B U^2 = (1 - eps) (rho_p - rho) g.
+  const double A = 150 * mu * (1 - eps) * (1 - eps) / (eps * eps * eps * d * d),
+               B = 1.75 * rho_f * (1 - eps) / (eps * eps * eps * d),
+               C = (1 - eps) * (rho_p - rho_f) * g;
+  const double u_ergun = (-A + std::sqrt(A * A + 4 * B * C)) / (2 * B);
+  const double archimedes = d * d * d * rho_f * (rho_p - rho_f) * g / (mu * mu);
+  const double u_wen_yu = (std::sqrt(33.7 * 33.7 + 0.0408 * archimedes) - 33.7) * mu / (rho_f * d);
+  std::printf("U_mf %.3f m/s; Ergun at eps %.3f: %.3f m/s (%+.1f%%); Wen-Yu: %.3f m/s (%+.1f%%)\n",
+              u_mf, eps, u_ergun, 100 * (u_mf / u_ergun - 1), u_wen_yu,
+              100 * (u_mf / u_wen_yu - 1));
+  EXPECT_NEAR(u_mf / u_ergun, 1.0, 0.10);      // issue 8
+  EXPECT_NEAR(fluidised / weight, 1.0, 0.10);  // the fluidized bed carries its weight
+}
+
+}  // namespace
+}  // namespace shapeflow::coupling
