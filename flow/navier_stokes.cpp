@@ -62,6 +62,8 @@ NavierStokes::NavierStokes(const StaggeredGrid& grid, const FlowSettings& settin
     : grid_(grid), settings_(settings) {
   if (!(settings_.viscosity > 0)) throw Error("the viscosity must be positive");
   if (!(settings_.time_step > 0)) throw Error("the time step must be positive");
+  if (!(settings_.upwinding >= 0 && settings_.upwinding <= 1))
+    throw Error("the convection's upwinding must lie in [0, 1]");
   if (settings_.bulk_velocity > 0 && !grid_.periodic(0))
     throw Error("a constant mass flux (bulk_velocity) needs a periodic x direction");
   driving_ = settings_.body_force.x();
@@ -358,7 +360,7 @@ void NavierStokes::predict() {
   if (volume_averaged_) tabulate_divergence(view);
   // The explicit terms: convection less the sub-grid stress's divergence.
   auto explicit_terms = [&](int c, const std::array<int, 3>& n) {
-    double convection = convection_at(grid_, c, n, view);
+    double convection = convection_at(grid_, c, n, view, settings_.upwinding);
     if (volume_averaged_) convection -= non_conservative_correction(c, n, view);
     return nu_t ? convection - subgrid_stress_.divergence_at(grid_, c, n) : convection;
   };

@@ -43,6 +43,9 @@ struct FlowSettings {
   // correction after each projection (x must be periodic); the mean pressure gradient that this
   // implies is driving_acceleration(). 0: the body force alone drives the flow.
   double bulk_velocity = 0;
+  // Blend of the convection's face values towards upwind, in [0, 1] (flow/convection.hpp): 0 is
+  // the energy-conserving central scheme; more adds numerical viscosity gamma |u| h / 2.
+  double upwinding = 0;
   // The LES sub-grid model (flow/les/): "none" is DNS. Its stress is explicit, with convection.
   SubgridSettings subgrid = SubgridSettings{};
 };

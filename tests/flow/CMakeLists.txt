@@ -1,5 +1,6 @@
 shapeflow_test(test_flow_unit LABELS unit RANKS 1 LIBRARIES shapeflow_flow SOURCES
   test_navier_stokes.cpp
+  test_convection.cpp
   test_voidage_projection.cpp
   les/test_smagorinsky.cpp
   test_channel_statistics.cpp
