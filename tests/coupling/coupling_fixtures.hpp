@@ -29,13 +29,14 @@ inline dem::Domain box_of(const flow::StaggeredGrid& grid) {
   return domain;
 }
 
-// Spheres of one type on every rank (the same list everywhere), each rank keeping those in its
-// cells, with external loads enabled.
+// Spheres of one type on every rank of the grid (the same list everywhere), each rank keeping
+// those in its cells, with external loads enabled.
 inline std::unique_ptr<dem::DemSystem> sphere_system(const flow::StaggeredGrid& grid,
                                                      double diameter, double density, double dt,
                                                      bool collisions, const std::vector<Vec3>& x,
                                                      const std::vector<Vec3>& v,
-                                                     const Vec3& gravity = Vec3::Zero()) {
+                                                     const Vec3& gravity = Vec3::Zero(),
+                                                     std::vector<dem::Wall> walls = {}) {
   const dem::Material glass{
       .youngs_modulus = 1e6, .poisson_ratio = 0.25, .restitution = 0.9, .friction = 0.3};
   std::vector<dem::ParticleType> types{
@@ -45,15 +46,15 @@ inline std::unique_ptr<dem::DemSystem> sphere_system(const flow::StaggeredGrid& 
   settings.particle_collisions = collisions;
   settings.gravity = gravity;
   const dem::Domain domain = box_of(grid);
-  auto s = std::make_unique<dem::DemSystem>(types, std::vector<dem::Material>{glass},
-                                            std::vector<dem::Wall>{}, domain,
-                                            dem::make_normal_model("hertz_damped"),
-                                            dem::make_rotation_integrator("seelen_2016"), settings);
+  auto s =
+      std::make_unique<dem::DemSystem>(types, std::vector<dem::Material>{glass}, std::move(walls),
+                                       domain, dem::make_normal_model("hertz_damped"),
+                                       dem::make_rotation_integrator("seelen_2016"), settings);
   for (std::size_t i = 0; i < x.size(); ++i) s->particles.add(std::int64_t(i), 0, x[i], v[i]);
   std::array<std::vector<double>, 3> faces;
   for (int k = 0; k < 3; ++k)
     for (int i = 0; i <= grid.cells(k); ++i) faces[std::size_t(k)].push_back(grid.axis(k).face(i));
-  s->distribute(dem::Decomposition::from_dmda(MPI_COMM_WORLD, grid.dm(), domain, faces));
+  s->distribute(dem::Decomposition::from_dmda(grid.comm(), grid.dm(), domain, faces));
   s->particles.enable_external_loads();
   s->initialise();
   return s;

@@ -11,8 +11,10 @@
 
 #include "core/shapes/primitives.hpp"
 #include "correlations/correlation.hpp"
+#include "correlations/voidage/voidage_law.hpp"
 #include "coupling/forces/correlation_loads.hpp"
 #include "coupling/point_particle_coupling.hpp"
+#include "flow/field_access.hpp"
 #include "tests/coupling/coupling_fixtures.hpp"
 
 namespace shapeflow::coupling {
@@ -158,6 +160,97 @@ TEST(PointParticleCoupling, OneWayParticlesPassThroughEachOtherAndFourWayOnesCol
     else
       EXPECT_DOUBLE_EQ(first_velocity, 0.1);  // untouched
   }
+}
+
+// A fluidizing bed (volume-averaged, four-way: the void fraction, the voidage at the particles,
+// the semi-implicit drag and the collisions all cross the ranks' boundary) split over the ranks
+// against the same bed on each rank alone (MPI_COMM_SELF).
+struct BedRun {
+  std::unique_ptr<flow::StaggeredGrid> grid;
+  std::unique_ptr<CoupledFlow> flow;
+  std::vector<Vec3> positions;  // by id, on every rank of the grid
+};
+
+BedRun bed_run(MPI_Comm comm, const std::vector<Vec3>& x) {
+  flow::Boundaries sides = flow::Boundaries::all_periodic();
+  sides.side[1][0] = flow::BoundaryCondition::inflow(Vec3(0, 1.0, 0));
+  sides.side[1][1] = flow::BoundaryCondition::outflow(Vec3(0, 1.0, 0));
+  BedRun run;
+  run.grid = std::make_unique<flow::StaggeredGrid>(
+      comm,
+      std::array<flow::Axis, 3>{flow::Axis::uniform(0, 0.016, 8, true),
+                                flow::Axis::uniform(0, 0.032, 16, false),
+                                flow::Axis::uniform(0, 0.016, 8, true)},
+      sides);
+  const flow::StaggeredGrid& grid = *run.grid;
+  flow::FlowSettings settings;
+  settings.viscosity = 1.5e-5;
+  settings.time_step = 2e-4;
+  settings.body_force = Vec3(0, -9.81, 0);
+  settings.upwinding = 0.5;
+  run.flow = std::make_unique<CoupledFlow>(grid, settings);
+  CoupledFlow& flow = *run.flow;
+  flow.set_velocity([](const Vec3&) { return Vec3(0, 1.0, 0); });
+  const dem::Domain domain = test::box_of(grid);
+  auto dem =
+      test::sphere_system(grid, 1.5e-3, 1150, settings.time_step / 10, true, x,
+                          std::vector<Vec3>(x.size(), Vec3::Zero()), Vec3(0, -9.81, 0),
+                          dem::box_walls(domain.lower, domain.upper, {true, false, true}, 0));
+  std::vector<std::shared_ptr<const HydrodynamicModel>> models{std::make_shared<CorrelationLoads>(
+      correlations::open_correlation("schiller-naumann"), PointParticleShape{.d_eq = 1.5e-3},
+      FluidProperties{1.2, 1.8e-5}, false, correlations::make_voidage_law("di-felice1994"))};
+  PointParticleCoupling coupling(flow, *dem, models, CouplingMode::four_way,
+                                 make_interpolation("trilinear"), 1.2, 0.0);
+  coupling.enable_volume_averaging({.kernel_half_width = 0.004, .minimum_voidage = 0.2});
+  for (int n = 0; n < 25; ++n) coupling.step();
+  run.positions.assign(x.size(), Vec3::Zero());  // summed over the grid's ranks
+  for (std::size_t i = 0; i < dem->particles.size(); ++i)
+    run.positions[std::size_t(dem->particles.id[i])] = dem->particles.position[i];
+  MPI_Allreduce(MPI_IN_PLACE, run.positions.data(), int(3 * x.size()), MPI_DOUBLE, MPI_SUM, comm);
+  return run;
+}
+
+TEST(PointParticleCoupling, VolumeAveragedFourWayBedIsTheSameOnEveryNumberOfRanks) {
+  PetscOptionsSetValue(nullptr, "-poisson_ksp_rtol", "1e-10");
+  std::mt19937 random(2);
+  std::uniform_real_distribution<double> across(0.001, 0.015), up(0.001, 0.020);
+  std::vector<Vec3> x;
+  while (x.size() < 150) {  // spheres 1.5 d apart at least (a fifth of the space)
+    const Vec3 p(across(random), up(random), across(random));
+    bool free = true;
+    for (const Vec3& q : x) free &= (p - q).norm() > 2.2e-3;
+    if (free) x.push_back(p);
+  }
+  const BedRun split = bed_run(MPI_COMM_WORLD, x), alone = bed_run(MPI_COMM_SELF, x);
+  PetscOptionsClearValue(nullptr, "-poisson_ksp_rtol");
+  const auto &split_x = split.positions, &alone_x = alone.positions;
+  double moved = 0, apart = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    moved = std::max(moved, (alone_x[i] - x[i]).norm());
+    apart = std::max(apart, (split_x[i] - alone_x[i]).norm());
+  }
+  // The split field against the whole one, on this rank's unknowns.
+  double worst = 0, scale = 0;
+  const flow::IndexRange& o = split.grid->owned();
+  for (int c = 0; c < 3; ++c) {
+    const flow::OwnedField a(split.grid->dm(), split.flow->velocity(c));
+    const flow::OwnedField b(alone.grid->dm(), alone.flow->velocity(c));
+    for (int k = o.begin[2]; k < o.end[2]; ++k)
+      for (int j = o.begin[1]; j < o.end[1]; ++j)
+        for (int i = o.begin[0]; i < o.end[0]; ++i) {
+          worst = std::max(worst, std::abs(a(i, j, k) - b(i, j, k)));
+          scale = std::max(scale, std::abs(b(i, j, k)));
+        }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &scale, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  std::printf(
+      "bed of 150: particles moved up to %.2e m, split and whole apart by %.1e m; the gas by "
+      "%.1e of %.2f m/s\n",
+      moved, apart, worst, scale);
+  EXPECT_GT(moved, 1e-5);           // the bed did move
+  EXPECT_LT(apart, 1e-9 * 1.5e-3);  // to the pressure solve's tolerance
+  EXPECT_LT(worst, 1e-8 * scale);
 }
 
 TEST(PointParticleCoupling, RefusesADemStepThatDoesNotDivideTheFluidsOrAMismatchedMode) {
