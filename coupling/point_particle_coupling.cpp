@@ -68,6 +68,10 @@ void PointParticleCoupling::enable_volume_averaging(const VolumeAveraging& setti
     throw Error("volume-averaged coupling needs two-way or four-way coupling");
   void_fraction_ = std::make_unique<VoidFraction>(flow_.grid(), settings.kernel_half_width,
                                                   settings.minimum_voidage);
+  // The drag's split is held per particle in the order of the loads' evaluation, which the
+  // DEM's migrations change: evaluated at every sub-step (in a dense bed the particles' response
+  // time is near the sub-step anyway).
+  loads_every_ = 1;
   update_void_fraction();  // the start's voidage: eps^n = eps^(n+1) on the first step
 }
 

@@ -68,7 +68,8 @@ class PointParticleCoupling {
                         std::vector<std::shared_ptr<const HydrodynamicModel>> models,
                         CouplingMode mode, InterpolationPtr scheme, double fluid_density,
                         double load_interval);
-  // Volume-averaged flow from the next step on (two-way and four-way only). Collective.
+  // Volume-averaged flow from the next step on (two-way and four-way only; the loads then at every
+  // sub-step). Collective.
   void enable_volume_averaging(const VolumeAveraging& settings);
   // A fixed bed: the particles feel the fluid but hold their place (the DEM does not step).
   void hold_particles(bool hold) { hold_particles_ = hold; }
