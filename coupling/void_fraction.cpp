@@ -92,8 +92,9 @@ VoidFraction::Weights VoidFraction::weights(int d, double x) const {
   std::array<int, 16> target{};
   std::array<double, 16> share{};
   int entries = 0;
-  // A sliver of 1e-9 b at either end carries a weight of order 1e-27 (k vanishes there to third
-  // order) and is left out, so that b = two cells never reaches a third through rounding.
+  // A sliver of 1e-9 b at either end carries a weight of order 1e-27 (k vanishes there to second
+  // order, its integral to third) and is left out, so that b = two cells never reaches a third
+  // through rounding.
   const double reach = b * (1 - 1e-9);
   const int first = cell_of(x - reach), last = cell_of(x + reach);
   for (int i = first; i <= last; ++i) {
