@@ -14,6 +14,7 @@ MomentumSource::MomentumSource(const flow::StaggeredGrid& grid, double fluid_den
       PETSC_CHECK(DMCreateLocalVector(grid.dm(), &s.local));
       PETSC_CHECK(DMCreateGlobalVector(grid.dm(), &s.global));
     }
+  has_implicit_drag_ = true;  // so that clear() zeroes every quantity once
   clear();
 }
 
@@ -26,12 +27,16 @@ MomentumSource::~MomentumSource() {
     }
 }
 
+// The drag's rate and target are zeroed and summed only where some rank used them since the last
+// clear (a dilute two-way run never does: two of the three quantities cost nothing there).
 void MomentumSource::clear() {
-  for (auto& quantity : field_)
-    for (Spread& s : quantity) {
+  for (std::size_t q = 0; q < field_.size(); ++q)
+    for (Spread& s : field_[q]) {
       if (s.array) PETSC_CHECK(DMDAVecRestoreArray(grid_.dm(), s.local, &s.array));
-      PETSC_CHECK(VecSet(s.local, 0.0));
-      PETSC_CHECK(VecSet(s.global, 0.0));
+      if (q == reaction || has_implicit_drag_) {
+        PETSC_CHECK(VecSet(s.local, 0.0));
+        PETSC_CHECK(VecSet(s.global, 0.0));
+      }
       PETSC_CHECK(DMDAVecGetArray(grid_.dm(), s.local, &s.array));
     }
   has_implicit_drag_ = false;
@@ -71,10 +76,11 @@ void MomentumSource::assemble(Vec voidage) {
   int any_drag = has_implicit_drag_;
   MPI_Allreduce(MPI_IN_PLACE, &any_drag, 1, MPI_INT, MPI_MAX, grid_.comm());
   has_implicit_drag_ = any_drag;
-  for (auto& quantity : field_)
-    for (Spread& s : quantity) {
+  for (std::size_t q = 0; q < field_.size(); ++q)
+    for (Spread& s : field_[q]) {
       PETSC_CHECK(DMDAVecRestoreArray(grid_.dm(), s.local, &s.array));
       s.array = nullptr;
+      if (q != reaction && !has_implicit_drag_) continue;
       PETSC_CHECK(VecSet(s.global, 0.0));
       PETSC_CHECK(DMLocalToGlobalBegin(grid_.dm(), s.local, ADD_VALUES, s.global));
       PETSC_CHECK(DMLocalToGlobalEnd(grid_.dm(), s.local, ADD_VALUES, s.global));
@@ -82,9 +88,10 @@ void MomentumSource::assemble(Vec voidage) {
   voidage_ = voidage;
   if (!voidage) return;
   const flow::LocalField eps(grid_.dm(), voidage);
-  for (auto& quantity : field_)
+  for (std::size_t q = 0; q < field_.size(); ++q)
     for (int c = 0; c < 3; ++c) {
-      flow::OwnedField a(grid_.dm(), quantity[std::size_t(c)].global);
+      if (q != reaction && !has_implicit_drag_) continue;
+      flow::OwnedField a(grid_.dm(), field_[q][std::size_t(c)].global);
       flow::for_owned(grid_, [&](const std::array<int, 3>& n) {
         if (grid_.boundary_face(c, n[c])) return;  // prescribed: no source lands there
         a(n[0], n[1], n[2]) /= 0.5 * (eps.at(n) + eps.at(flow::shifted(n, c, -1)));
