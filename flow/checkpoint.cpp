@@ -16,7 +16,7 @@
 namespace shapeflow::flow {
 
 namespace {
-// The side values of a non-periodic side over the in-plane indices, including the two ghost
+// The side values of a non-periodic side over the in-plane indices, including the ghost
 // layers beyond a non-periodic in-plane direction (they evolve with the outflow too); a periodic
 // in-plane direction's ghosts are copies of the wrapped indices.
 struct SideLayout {
@@ -24,7 +24,7 @@ struct SideLayout {
   SideLayout(const StaggeredGrid& grid, int d) {
     for (int k = 0; k < 2; ++k) {
       const int e = (d + 1 + k) % 3;
-      offset[k] = grid.periodic(e) ? 0 : 2;
+      offset[k] = grid.periodic(e) ? 0 : grid.ghost_layers();
       extent[k] = grid.cells(e) + 2 * offset[k];
     }
   }

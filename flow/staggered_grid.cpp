@@ -6,7 +6,10 @@ namespace shapeflow::flow {
 
 StaggeredGrid::StaggeredGrid(MPI_Comm comm, std::array<Axis, 3> axes, Boundaries boundaries,
                              int stencil_width)
-    : comm_(comm), axes_(std::move(axes)), boundaries_(std::move(boundaries)) {
+    : comm_(comm),
+      axes_(std::move(axes)),
+      boundaries_(std::move(boundaries)),
+      ghost_layers_(stencil_width) {
   boundaries_.validate();
   DMBoundaryType type[3];
   for (int d = 0; d < 3; ++d) {

@@ -37,6 +37,7 @@ class StaggeredGrid {
   long cell_count() const { return long(cells(0)) * cells(1) * cells(2); }
   const IndexRange& owned() const { return owned_; }
   const IndexRange& ghosted() const { return ghosted_; }
+  int ghost_layers() const { return ghost_layers_; }  // the DMDA's stencil width
   bool periodic(int d) const { return boundaries_.periodic(d); }
 
   // Coordinate along d of the unknown of component c at index `index` along d: a face if d == c,
@@ -81,6 +82,7 @@ class StaggeredGrid {
   MPI_Comm comm_;
   std::array<Axis, 3> axes_;
   Boundaries boundaries_;
+  int ghost_layers_;
   PetscDmHandle dm_;
   IndexRange owned_, ghosted_;
 };
