@@ -153,7 +153,9 @@ void declare_dem_keys(Schema& s, const CaseFile& file, bool embedded) {
         .with_unit("m")
         .at_least(0)
         .by_default(0.0)
-        .describe("centre distance on the lattice (0: particles just apart)");
+        .describe(
+            "centre distance on the lattice (0: particles just apart); aligned particles: the "
+            "least distance along each axis, at least their extent along it");
     s.real_list(p + "velocity").with_unit("m/s").by_default(zero3()).describe("initial velocity");
     s.string(p + "orientation")
         .one_of({"random", "aligned"})

@@ -89,17 +89,26 @@ double Placement::place(const Case& c, const std::string& p, int type, const Dom
   }
 
   if (how == "lattice") {
-    const double spacing =
-        c.real(p + "lattice_spacing") > 0 ? c.real(p + "lattice_spacing") : 2 * r * 1.001;
-    if (spacing < 2 * r)
+    // Randomly turned particles need their bounding sphere's room; aligned ones only their
+    // spheres' extent along each axis (a column of upright fibres packs as densely as its width
+    // allows), the given spacing then a least distance along every axis.
+    const double given = c.real(p + "lattice_spacing");
+    Vec3 spacing = Vec3::Constant(given > 0 ? given : 2 * r * 1.001);
+    if (aligned && !t.is_sphere) {
+      Vec3 extent = Vec3::Zero();
+      for (const SubSphere& s : t.spheres)
+        extent = extent.cwiseMax(s.centre.cwiseAbs() + Vec3::Constant(s.radius));
+      spacing = given > 0 ? spacing.cwiseMax(2 * extent) : Vec3(2 * 1.001 * extent);
+    } else if (given > 0 && given < 2 * r) {
       c.fail(p + "lattice_spacing", "is smaller than the particle: they would overlap");
-    const Eigen::Vector3i n = ((hi - lo).array() / spacing).floor().cast<int>();
+    }
+    const Eigen::Vector3i n = ((hi - lo).array() / spacing.array()).floor().cast<int>();
     long made = 0;
     for (int iz = 0; iz < n.z() && made < count; ++iz)
       for (int iy = 0; iy < n.y() && made < count; ++iy)
         for (int ix = 0; ix < n.x() && made < count; ++ix, ++made)
-          add(particles, type, lo + spacing * Vec3(ix + 0.5, iy + 0.5, iz + 0.5), velocity, aligned,
-              r);
+          add(particles, type, lo + Vec3(ix + 0.5, iy + 0.5, iz + 0.5).cwiseProduct(spacing),
+              velocity, aligned, r);
     if (made < count)
       c.fail(p + "count",
              fmt::format("only {} of {} particles fit on a lattice in the region", made, count));

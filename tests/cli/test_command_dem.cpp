@@ -216,6 +216,38 @@ TEST_F(DemCommand, PlacesOnALatticeAndRefusesWhatDoesNotFit) {
   EXPECT_FALSE(std::filesystem::exists(dir / "too-many"));
 }
 
+// Upright spheroids (aligned: body z up) on a lattice pack by their spheres' extent along each
+// axis, not by their bounding sphere: AR 2.5 of d_eq 4 mm is 2.95 mm wide and 7.37 mm long, its
+// four spheres reaching a little less. Just apart: no contact at the start.
+TEST_F(DemCommand, PlacesAlignedSpheroidsOnALatticeByTheirExtent) {
+  const std::string c = write_case(bed);
+  const auto out = dir / "upright";
+  const auto r =
+      test::run("dem " + c +
+                " --set types.rods.placement=lattice --set types.rods.orientation=aligned"
+                " --set types.beads.count=0 --set dem.end_time=1e-5 -o " +
+                out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto x = read_hdf5_dataset(out / "checkpoint.h5", "/particles/position").values;
+  ASSERT_EQ(x.size(), 3u * 30);
+  const double b = 2e-3 / std::cbrt(2.5), a = 2.5 * b;  // semi-axes of the spheroid
+  const double across = x[3] - x[0];                    // the lattice's spacing along x
+  // The four spheres' width: the spheroid's, within the filling's bulge (they stand out of its
+  // surface by a few percent, docs/shapes.md), not the length 2 a of its bounding sphere.
+  EXPECT_GT(across, 2 * b * 0.95);
+  EXPECT_LT(across, 2 * b * 1.1);
+  // The first row of 30 mm holds floor(30 mm / across) particles; the next row starts along y.
+  const int per_row = int(0.03 / across);
+  ASSERT_LT(per_row, 30);
+  EXPECT_NEAR(x[3 * per_row + 1] - x[1], across, 1e-12);
+  // Upright: the first layer's centres half the spheres' length above the floor, more than
+  // their width.
+  EXPECT_GT(x[2], across);
+  EXPECT_LE(x[2], 1.001 * a + 1e-12);
+  const auto s = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  EXPECT_EQ(s["energies"]["elastic"].get<double>(), 0.0) << s.dump();  // no contact
+}
+
 TEST_F(DemCommand, RefusesAnUnknownMaterialAndABadPoissonRatio) {
   auto r = test::run("dem " + write_case(bed) + " --set types.beads.material=steel -o " +
                      (dir / "out").string());
