@@ -43,31 +43,60 @@ void MomentumSource::clear() {
   voidage_ = nullptr;
 }
 
-void MomentumSource::spread(const Interpolation& scheme, int c, const Vec3& x, Quantity q,
-                            double value) {
-  PetscScalar*** a = field_[std::size_t(q)][std::size_t(c)].array;
-  const Stencil s = scheme.stencil(grid_, c, x);
-  s.for_each([&](int i, int j, int k, double w) {
-    std::array<int, 3> at{i, j, k};
-    for (int d = 0; d < 3; ++d)
-      if (!grid_.periodic(d))  // onto the nearest unknown: faces 1 .. n-1, centres 0 .. n-1
-        at[d] = std::clamp(at[d], c == d ? 1 : 0, grid_.cells(d) - 1);
-    double volume = 1;
-    for (int d = 0; d < 3; ++d) volume *= grid_.control_width(c, d, at[d]);
-    a[at[2]][at[1]][at[0]] += w * value / (density_ * volume);
-  });
+void MomentumSource::spread(const Stencil& s, int c, Quantity q, double value) {
+  spread(s, c, {q, q}, {value, 0.0}, 1);
+}
+
+void MomentumSource::spread(const Stencil& s, int c, std::array<Quantity, 2> q,
+                            std::array<double, 2> value, int quantities) {
+  // Per direction the unknowns' indices, onto the nearest unknown beyond a non-periodic side
+  // (faces 1 .. n-1, centres 0 .. n-1), and their control widths: looked up once, not per node.
+  std::array<std::array<int, 3>, 3> at{};
+  std::array<std::array<double, 3>, 3> width{};
+  for (int d = 0; d < 3; ++d)
+    for (int a = 0; a < s.count[d]; ++a) {
+      int i = s.first[d] + a;
+      if (!grid_.periodic(d)) i = std::clamp(i, c == d ? 1 : 0, grid_.cells(d) - 1);
+      at[std::size_t(d)][std::size_t(a)] = i;
+      width[std::size_t(d)][std::size_t(a)] = grid_.control_width(c, d, i);
+    }
+  PetscScalar*** field[2] = {field_[std::size_t(q[0])][std::size_t(c)].array,
+                             field_[std::size_t(q[1])][std::size_t(c)].array};
+  for (int k = 0; k < s.count[2]; ++k)
+    for (int j = 0; j < s.count[1]; ++j)
+      for (int i = 0; i < s.count[0]; ++i) {
+        const double w =
+            s.weight[0][std::size_t(i)] * s.weight[1][std::size_t(j)] * s.weight[2][std::size_t(k)];
+        double volume = 1;
+        volume *= width[0][std::size_t(i)];
+        volume *= width[1][std::size_t(j)];
+        volume *= width[2][std::size_t(k)];
+        for (int n = 0; n < quantities; ++n)
+          field[n][at[2][std::size_t(k)]][at[1][std::size_t(j)]][at[0][std::size_t(i)]] +=
+              w * value[std::size_t(n)] / (density_ * volume);
+      }
 }
 
 void MomentumSource::add_reaction(const Interpolation& scheme, const Vec3& x,
                                   const Vec3& on_particle) {
-  for (int c = 0; c < 3; ++c) spread(scheme, c, x, reaction, -on_particle(c));
+  add_reaction(scheme.component_weights(grid_, x), on_particle);
+}
+
+void MomentumSource::add_reaction(const ComponentWeights& w, const Vec3& on_particle) {
+  for (int c = 0; c < 3; ++c)
+    spread(Interpolation::combine(w[std::size_t(c)], -1), c, reaction, -on_particle(c));
 }
 
 void MomentumSource::add_implicit_drag(const Interpolation& scheme, const Vec3& x, double beta,
                                        const Vec3& velocity) {
+  add_implicit_drag(scheme.component_weights(grid_, x), beta, velocity);
+}
+
+void MomentumSource::add_implicit_drag(const ComponentWeights& w, double beta,
+                                       const Vec3& velocity) {
   for (int c = 0; c < 3; ++c) {
-    spread(scheme, c, x, rate, beta);
-    spread(scheme, c, x, target, beta * velocity(c));
+    spread(Interpolation::combine(w[std::size_t(c)], -1), c, {rate, target},
+           {beta, beta * velocity(c)}, 2);
   }
   has_implicit_drag_ = true;
 }

@@ -37,9 +37,12 @@ class MomentumSource {
   void clear();
   // The force `on_particle` the fluid exerts on a particle at x (of this rank's cells).
   void add_reaction(const Interpolation& scheme, const Vec3& x, const Vec3& on_particle);
+  // The same with x's weights (Interpolation::component_weights) found already.
+  void add_reaction(const ComponentWeights& weights, const Vec3& on_particle);
   // A drag beta (u - velocity) on a particle at x (beta in kg/s), the fluid's side implicit.
   void add_implicit_drag(const Interpolation& scheme, const Vec3& x, double beta,
                          const Vec3& velocity);
+  void add_implicit_drag(const ComponentWeights& weights, double beta, const Vec3& velocity);
   // Sums the contributions held as ghosts into their owners; with a voidage (per cell, a global
   // vector), divides by eps on each face. Collective.
   void assemble(Vec voidage = nullptr);
@@ -58,8 +61,11 @@ class MomentumSource {
     PetscScalar*** array = nullptr;  // of local, while adding
   };
   enum Quantity { reaction = 0, rate = 1, target = 2 };
-  // Adds `value` w / (rho V) to the unknowns of x's stencil of component c.
-  void spread(const Interpolation& scheme, int c, const Vec3& x, Quantity q, double value);
+  // Adds `value` w / (rho V) to the unknowns of component c's stencil s.
+  void spread(const Stencil& s, int c, Quantity q, double value);
+  // The first `quantities` of q, each with its value, from one pass over the stencil.
+  void spread(const Stencil& s, int c, std::array<Quantity, 2> q, std::array<double, 2> value,
+              int quantities);
 
   const flow::StaggeredGrid& grid_;
   double density_;

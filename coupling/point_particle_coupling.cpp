@@ -68,10 +68,6 @@ void PointParticleCoupling::enable_volume_averaging(const VolumeAveraging& setti
     throw Error("volume-averaged coupling needs two-way or four-way coupling");
   void_fraction_ = std::make_unique<VoidFraction>(flow_.grid(), settings.kernel_half_width,
                                                   settings.minimum_voidage);
-  // The drag's split is held per particle in the order of the loads' evaluation, which the
-  // DEM's migrations change: evaluated at every sub-step (in a dense bed the particles' response
-  // time is near the sub-step anyway).
-  loads_every_ = 1;
   update_void_fraction();  // the start's voidage: eps^n = eps^(n+1) on the first step
 }
 
@@ -91,18 +87,22 @@ void PointParticleCoupling::set_loads(const GridFluid& fluid) {
       void_fraction_ ? &drag_split_ : nullptr);
 }
 
-// This sub-step's share of the reactions: the whole force in dilute flow; in volume-averaged flow
-// the drag implicit at the particle's current velocity and the rest but the pressure's explicit.
-void PointParticleCoupling::spread_reactions() {
+// `sub_steps` sub-steps' share of the reactions: the whole force in dilute flow; in
+// volume-averaged flow the drag implicit at the particle's velocity and the rest but the
+// pressure's explicit.
+void PointParticleCoupling::spread_reactions(int sub_steps) {
   const dem::Particles& p = dem_.particles;
-  const double share = 1.0 / sub_steps_;
+  const double share = double(sub_steps) / sub_steps_;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!void_fraction_) {
       source_.add_reaction(*scheme_, p.position[i], p.external_force[i] * share);
       continue;
     }
-    source_.add_reaction(*scheme_, p.position[i], drag_split_.other_force[i] * share);
-    source_.add_implicit_drag(*scheme_, p.position[i], drag_split_.beta[i] * share, p.velocity[i]);
+    const ComponentWeights w = scheme_->component_weights(flow_.grid(), p.position[i]);
+    // Spheres have no lift: nothing to spread besides the drag.
+    if (!drag_split_.other_force[i].isZero())
+      source_.add_reaction(w, drag_split_.other_force[i] * share);
+    source_.add_implicit_drag(w, drag_split_.beta[i] * share, p.velocity[i]);
   }
 }
 
@@ -115,8 +115,14 @@ void PointParticleCoupling::step() {
     const GridFluid fluid(flow_, *scheme_, density_, flow_.voidage());
     if (two_way) source_.clear();
     for (int s = 0; s < sub_steps_; ++s) {
-      if (s % loads_every_ == 0) set_loads(fluid);
-      if (two_way) spread_reactions();
+      if (s % loads_every_ == 0) {
+        set_loads(fluid);
+        // Volume-averaged: the held loads' reactions at once, at the positions where they were
+        // evaluated (the drag's split is per particle in this order, which a migration changes);
+        // dilute flow spreads each sub-step's at the particles' place then.
+        if (two_way && void_fraction_) spread_reactions(std::min(loads_every_, sub_steps_ - s));
+      }
+      if (two_way && !void_fraction_) spread_reactions(1);
       if (hold_particles_) continue;
       const double dem_started = MPI_Wtime();
       dem_.step();

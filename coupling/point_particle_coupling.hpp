@@ -68,13 +68,17 @@ class PointParticleCoupling {
                         std::vector<std::shared_ptr<const HydrodynamicModel>> models,
                         CouplingMode mode, InterpolationPtr scheme, double fluid_density,
                         double load_interval);
-  // Volume-averaged flow from the next step on (two-way and four-way only; the loads then at every
-  // sub-step). Collective.
+  // Volume-averaged flow from the next step on (two-way and four-way only). The reactions of the
+  // loads held over `load_interval` are spread at once, where the loads were evaluated.
+  // Collective.
   void enable_volume_averaging(const VolumeAveraging& settings);
   // A fixed bed: the particles feel the fluid but hold their place (the DEM does not step).
   void hold_particles(bool hold) { hold_particles_ = hold; }
   // One fluid step (with its DEM sub-steps). Collective.
   void step();
+  // The void fraction from the particles' present positions, handed to the flow (set_voidage):
+  // after the particles were replaced (a restart). Collective.
+  void update_void_fraction();
   // The void fraction of the particles' positions (nullptr unless volume-averaged).
   const VoidFraction* void_fraction() const { return void_fraction_.get(); }
 
@@ -88,8 +92,7 @@ class PointParticleCoupling {
 
  private:
   void set_loads(const class GridFluid& fluid);
-  void spread_reactions();
-  void update_void_fraction();  // from the particles' positions; then set_voidage. Collective.
+  void spread_reactions(int sub_steps);
 
   CoupledFlow& flow_;
   dem::DemSystem& dem_;

@@ -25,15 +25,42 @@ Stencil Interpolation::stencil(const flow::StaggeredGrid& grid, int c, const Vec
 
 Stencil Interpolation::gradient_stencil(const flow::StaggeredGrid& grid, int c, const Vec3& point,
                                         int direction) const {
+  return combine(weights(grid, c, point), direction);
+}
+
+std::array<AxisWeights, 3> Interpolation::weights(const flow::StaggeredGrid& grid, int c,
+                                                  const Vec3& point) const {
   const Vec3 x = wrap_into_grid(grid, point);
+  return {axis_weights(grid, c, 0, x(0)), axis_weights(grid, c, 1, x(1)),
+          axis_weights(grid, c, 2, x(2))};
+}
+
+ComponentWeights Interpolation::component_weights(const flow::StaggeredGrid& grid,
+                                                  const Vec3& point) const {
+  // A scheme's weights depend on the component only through whether it is normal to the
+  // direction (its nodes then the faces, flow::StaggeredGrid::node and usable_nodes).
+  const Vec3 x = wrap_into_grid(grid, point);
+  ComponentWeights w;
+  for (int d = 0; d < 3; ++d) {
+    const AxisWeights face = axis_weights(grid, d, d, x(d));
+    const AxisWeights centre = axis_weights(grid, flow::pressure, d, x(d));
+    for (int c = 0; c < 4; ++c) w[std::size_t(c)][std::size_t(d)] = c == d ? face : centre;
+  }
+  return w;
+}
+
+Stencil Interpolation::combine(const std::array<AxisWeights, 3>& w, int direction) {
   Stencil s;
   for (int d = 0; d < 3; ++d) {
-    const AxisWeights w = axis_weights(grid, c, d, x(d));
-    s.first[d] = w.first;
-    s.count[d] = w.count;
-    s.weight[d] = d == direction ? w.derivative : w.value;
+    s.first[d] = w[std::size_t(d)].first;
+    s.count[d] = w[std::size_t(d)].count;
+    s.weight[d] = d == direction ? w[std::size_t(d)].derivative : w[std::size_t(d)].value;
   }
   return s;
+}
+
+double Interpolation::sum(const Stencil& s, const flow::LocalField& field) {
+  return sum_over(s, field);
 }
 
 double Interpolation::value(const flow::StaggeredGrid& grid, int c, const flow::LocalField& field,
@@ -81,8 +108,20 @@ std::array<int, 2> usable_nodes(const flow::StaggeredGrid& grid, int c, int d) {
 
 int node_below(const flow::StaggeredGrid& grid, int c, int d, double x) {
   auto [low, high] = usable_nodes(grid, c, d);
-  if (x < grid.node(c, d, low) || x > grid.node(c, d, high))
+  const double first = grid.node(c, d, low), last = grid.node(c, d, high);
+  if (x < first || x > last)
     throw Error(fmt::format("interpolation: x_{} = {:.6g} lies outside this rank's nodes", d, x));
+  // The index a uniform axis would give, then a few steps to the bracketing pair (a uniform or
+  // gently stretched axis needs none or one); bisection where that does not reach it.
+  int i = std::clamp(low + int((x - first) / (last - first) * (high - low)), low, high - 1);
+  for (int walk = 0; walk < 4; ++walk) {
+    if (i > low && grid.node(c, d, i) > x)
+      --i;
+    else if (i + 1 < high && grid.node(c, d, i + 1) <= x)
+      ++i;
+    else
+      return i;
+  }
   // Bisection: the nodes increase with the index.
   while (high - low > 1) {
     const int middle = (low + high) / 2;

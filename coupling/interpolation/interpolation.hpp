@@ -36,6 +36,10 @@ struct AxisWeights {
   std::array<double, 3> value{}, derivative{};
 };
 
+// The weights of the three velocity components and of cell-centred fields (index
+// flow::pressure) at one point, per direction: [component][direction].
+using ComponentWeights = std::array<std::array<AxisWeights, 3>, 4>;
+
 class Interpolation {
  public:
   virtual ~Interpolation() = default;
@@ -51,6 +55,14 @@ class Interpolation {
   Stencil stencil(const flow::StaggeredGrid& grid, int c, const Vec3& x) const;
   Stencil gradient_stencil(const flow::StaggeredGrid& grid, int c, const Vec3& x,
                            int direction) const;
+  // The three directions' weights at x once, for a value and its derivatives from one search.
+  std::array<AxisWeights, 3> weights(const flow::StaggeredGrid& grid, int c, const Vec3& x) const;
+  // All four at x: along each direction the faces' weights (the normal component's) and the
+  // centres' (the others' and the cell-centred fields'), two searches instead of four.
+  ComponentWeights component_weights(const flow::StaggeredGrid& grid, const Vec3& x) const;
+  // The stencil of the value (direction -1) or of the derivative along `direction`.
+  static Stencil combine(const std::array<AxisWeights, 3>& weights, int direction);
+  static double sum(const Stencil& stencil, const flow::LocalField& field);
   double value(const flow::StaggeredGrid& grid, int c, const flow::LocalField& field,
                const Vec3& x) const;
   // d(field)/dx_direction at x.
