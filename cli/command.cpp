@@ -1,5 +1,7 @@
 #include "cli/command.hpp"
 
+#include <algorithm>
+
 #include <sstream>
 
 #include "core/error.hpp"
@@ -41,14 +43,25 @@ void start_flow_from(flow::NavierStokes& flow, const std::string& checkpoint) {
 }
 
 std::string case_without_run_and_output(const std::string& resolved) {
-  std::string kept, line;
+  // "section.key = value" per key, sorted: the order of the sections and the keys' help text
+  // (both a matter of the code's version, not of the case) do not count.
+  std::vector<std::string> entries;
+  std::string section, line;
   std::istringstream in(resolved);
-  bool keep = true;
   while (std::getline(in, line)) {
-    if (line.rfind("[", 0) == 0)
-      keep = line.rfind("[run]", 0) != 0 && line.rfind("[output]", 0) != 0;
-    if (keep) kept += line + "\n";
+    if (line.empty() || line[0] == '#') continue;
+    if (line[0] == '[') {
+      section = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    if (section == "run" || section == "output") continue;
+    std::string entry = line.substr(0, line.find(" # ["));
+    entry.erase(entry.find_last_not_of(' ') + 1);
+    entries.push_back(section + "." + entry);
   }
+  std::sort(entries.begin(), entries.end());
+  std::string kept;
+  for (const auto& e : entries) kept += e + "\n";
   return kept;
 }
 

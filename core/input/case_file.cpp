@@ -296,15 +296,20 @@ std::filesystem::path Case::resolve_path(const std::string& key) const {
 
 std::string Case::resolved_toml() const {
   std::string out = "# The resolved case: every key with its value, defaults filled in.\n";
-  std::string section = "\x01";
-  for (const auto& spec : schema_.keys()) {
-    if (spec.section() != section) {
-      section = spec.section();
-      out += "\n[" + section + "]\n";
+  // Each table once (TOML allows no other), in the order of its first key; the keys of a table
+  // declared in several places (the DEM's and the coupling's keys of a particle type) together.
+  std::vector<std::string> sections;
+  for (const auto& spec : schema_.keys())
+    if (std::find(sections.begin(), sections.end(), spec.section()) == sections.end())
+      sections.push_back(spec.section());
+  for (const std::string& section : sections) {
+    out += "\n[" + section + "]\n";
+    for (const auto& spec : schema_.keys()) {
+      if (spec.section() != section) continue;
+      const std::string name = spec.key.substr(section.empty() ? 0 : section.size() + 1);
+      const std::string line = name + " = " + to_toml(value(spec.key));
+      out += fmt::format("{:<40} # [{}] {}\n", line, spec.unit, spec.help);
     }
-    const std::string name = spec.key.substr(section.empty() ? 0 : section.size() + 1);
-    const std::string line = name + " = " + to_toml(value(spec.key));
-    out += fmt::format("{:<40} # [{}] {}\n", line, spec.unit, spec.help);
   }
   return out;
 }
