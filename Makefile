@@ -64,6 +64,7 @@ demo: build
 	  $(BUILD)/studies/ibm/spheroid_re50/wake.png
 	bash studies/correlations/run_demo.sh $(BUILD) $(PYTHON)
 	bash studies/channel/run_demo.sh $(BUILD) $(PYTHON)
+	bash studies/fluidized-bed/run_bed.sh $(BUILD) $(PYTHON) demo
 
 format: deps
 	clang-format -i $(SOURCES)

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/io/hdf5_file.hpp"
 
 namespace shapeflow::cli {
 
@@ -63,6 +64,20 @@ std::string case_without_run_and_output(const std::string& resolved) {
   std::string kept;
   for (const auto& e : entries) kept += e + "\n";
   return kept;
+}
+
+void check_restart_of(const std::filesystem::path& file, const std::string& case_text,
+                      const std::vector<std::string>& companions) {
+  if (!std::filesystem::exists(file))
+    throw InputError("--restart " + file.string() + ": no such file");
+  if (case_without_run_and_output(read_hdf5_string_attribute(file, "case")) !=
+      case_without_run_and_output(case_text))
+    throw InputError("--restart " + file.string() +
+                     ": the checkpoint is of another case (only [run] and [output] may change "
+                     "on a restart)");
+  for (const std::string& name : companions)
+    if (!std::filesystem::exists(file.parent_path() / name))
+      throw InputError("--restart " + file.string() + ": no " + name + " beside it");
 }
 
 }  // namespace shapeflow::cli

@@ -32,8 +32,13 @@ std::filesystem::path prepare_output_dir(const CommonOptions& options);
 // --initial-flow: the flow of another run's checkpoint on the same grid, the clock at zero.
 void start_flow_from(flow::NavierStokes& flow, const std::string& checkpoint);
 
-// The resolved case without its [run] and [output] sections: what a restart may not change.
+// The resolved case without its [run] and [output] sections, as sorted "section.key = value"
+// lines: what a restart may not change.
 std::string case_without_run_and_output(const std::string& resolved_toml);
+// --restart FILE: an input error unless FILE exists, holds the same case but for [run] and
+// [output], and has `companions` (e.g. particles_checkpoint.h5) beside it.
+void check_restart_of(const std::filesystem::path& file, const std::string& case_text,
+                      const std::vector<std::string>& companions = {});
 
 Command register_shape_command(CLI::App& app);
 Command register_dem_command(CLI::App& app);
@@ -42,5 +47,6 @@ Command register_correlation_command(CLI::App& app);
 Command register_fit_command(CLI::App& app);
 Command register_sweep_command(CLI::App& app);
 Command register_channel_command(CLI::App& app);
+Command register_bed_command(CLI::App& app);
 
 }  // namespace shapeflow::cli

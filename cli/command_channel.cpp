@@ -90,22 +90,13 @@ void read_channel_checkpoint(const std::filesystem::path& file, flow::NavierStok
                              flow::ChannelStatistics& fluid,
                              coupling::ChannelParticleStatistics* particles, dem::DemSystem* dem,
                              const std::string& case_text) {
-  if (!std::filesystem::exists(file))
-    throw InputError("--restart " + file.string() + ": no such file");
-  if (case_without_run_and_output(read_hdf5_string_attribute(file, "case")) !=
-      case_without_run_and_output(case_text))
-    throw InputError("--restart " + file.string() +
-                     ": the checkpoint is of another case (only [run] and [output] may change "
-                     "on a restart)");
+  check_restart_of(
+      file, case_text,
+      dem ? std::vector<std::string>{"particles_checkpoint.h5"} : std::vector<std::string>{});
   flow.read_state(file);
   fluid.read_state(file);
   if (particles) particles->read_state(file);
-  if (dem) {
-    const auto particle_file = file.parent_path() / "particles_checkpoint.h5";
-    if (!std::filesystem::exists(particle_file))
-      throw InputError("--restart " + file.string() + ": no particles_checkpoint.h5 beside it");
-    dem::read_checkpoint(particle_file, *dem);
-  }
+  if (dem) dem::read_checkpoint(file.parent_path() / "particles_checkpoint.h5", *dem);
 }
 
 // statistics.h5: the fluid's profile (/fluid: y, U, V, W, <u'u'>, <v'v'>, <w'w'>, <u'v'>) and

@@ -48,9 +48,9 @@ double bytes_per_particle(const dem::DemSystem& s) {
 Json load_balance(const dem::DemSystem& s, double stepping) {
   const int size = Runtime::size();
   constexpr int fields = 6;
-  const double mine[fields] = {double(s.particles.size()), double(s.ghosts()), stepping,
-                               s.communication_seconds(), double(s.messages_sent()),
-                               double(s.bytes_sent())};
+  const double mine[fields] = {
+      double(s.particles.size()), double(s.ghosts()),        stepping,
+      s.communication_seconds(),  double(s.messages_sent()), double(s.bytes_sent())};
   std::vector<double> all(fields * std::size_t(size));
   MPI_Allgather(mine, fields, MPI_DOUBLE, all.data(), fields, MPI_DOUBLE, MPI_COMM_WORLD);
   std::vector<double> particles, ghosts, step_time, communication, messages, bytes;

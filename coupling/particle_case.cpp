@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "correlations/correlation.hpp"
+#include "correlations/voidage/voidage_law.hpp"
 #include "coupling/forces/correlation_loads.hpp"
 #include "coupling/forces/forces_only.hpp"
 #include "coupling/forces/jeffery_loads.hpp"
@@ -16,20 +17,29 @@ bool has_particles(const CaseFile& file) {
   return !file.instances("types").empty();
 }
 
-void declare_coupled_particle_keys(Schema& s, const CaseFile& file) {
+void declare_coupled_particle_keys(Schema& s, const CaseFile& file, bool volume_averaged) {
   dem::declare_dem_keys(s, file, true);
   s.string("coupling.mode")
       .one_of(coupling_mode_names())
-      .by_default(std::string("one-way"))
+      .by_default(std::string(volume_averaged ? "four-way" : "one-way"))
       .describe(
           "one-way, two-way (the particles' reaction on the fluid) or four-way (and "
           "particle collisions)");
   s.string("coupling.interpolation")
       .one_of(interpolation_names())
-      .by_default(std::string("triquadratic"))
+      .by_default(std::string(volume_averaged ? "trilinear" : "triquadratic"))
       .describe(
           "fluid velocity, vorticity and pressure gradient at the particles (triquadratic: "
-          "the paper's eq 20)");
+          "the paper's eq 20; trilinear for cells wider than the particles, where the "
+          "voidage's field is as smooth as the kernel)");
+  if (volume_averaged)
+    s.string("coupling.voidage_law")
+        .one_of(correlations::voidage_law_names())
+        .by_default(std::string("di-felice1994"))
+        .describe(
+            "the single-particle drag's correction for its neighbours (Di Felice 1994: eps^(2 - "
+            "chi) over the correlation's drag at the interstitial slip; Beetstra 2007, Tenneti "
+            "2011, Ergun/Wen-Yu: docs/correlations.md)");
   s.real("coupling.steps_per_response_time")
       .at_least(1)
       .by_default(20.0)
@@ -75,10 +85,9 @@ std::string correlation_source(const Case& c, const std::string& type) {
                                 "built-in (`shapeflow correlation list`)");
 }
 
-std::shared_ptr<const HydrodynamicModel> make_model(const Case& c, const std::string& type,
-                                                    const std::string& source,
-                                                    const dem::ParticleType& t,
-                                                    const FluidProperties& fluid) {
+std::shared_ptr<const HydrodynamicModel> make_model(
+    const Case& c, const std::string& type, const std::string& source, const dem::ParticleType& t,
+    const FluidProperties& fluid, std::shared_ptr<const correlations::VoidageLaw> voidage_law) {
   const std::string p = "types." + type + ".";
   PointParticleShape shape;
   shape.d_eq = std::cbrt(6 * t.mass / (pi * t.density));
@@ -92,7 +101,8 @@ std::shared_ptr<const HydrodynamicModel> make_model(const Case& c, const std::st
   if (torque == "auto") torque = correlation->has_rotation() ? "correlation" : "pitching";
   std::shared_ptr<const HydrodynamicModel> forces;
   try {
-    forces = std::make_shared<CorrelationLoads>(correlation, shape, fluid, torque == "correlation");
+    forces = std::make_shared<CorrelationLoads>(correlation, shape, fluid, torque == "correlation",
+                                                voidage_law);
   } catch (const InputError& e) {
     c.fail(p + "torque", e.what());
   }
@@ -107,7 +117,7 @@ std::shared_ptr<const HydrodynamicModel> make_model(const Case& c, const std::st
 }  // namespace
 
 CoupledParticles build_coupled_particles(const Case& c, const CaseFile& file, CoupledFlow& flow,
-                                         double fluid_density, double speed) {
+                                         double fluid_density, double speed, bool volume_averaged) {
   const flow::StaggeredGrid& grid = flow.grid();
   const CouplingMode mode = coupling_mode(c.string("coupling.mode"));
   dem::DemEmbedding embedding;
@@ -132,10 +142,13 @@ CoupledParticles build_coupled_particles(const Case& c, const CaseFile& file, Co
   const FluidProperties fluid{fluid_density, flow.settings().viscosity * fluid_density};
   std::vector<std::shared_ptr<const HydrodynamicModel>> models;
   const auto& types = out.dem.system->types();
+  std::shared_ptr<const correlations::VoidageLaw> voidage_law;
+  if (volume_averaged)
+    voidage_law = correlations::make_voidage_law(c.string("coupling.voidage_law"));
   for (std::size_t k = 0; k < types.size(); ++k) {
     out.correlations.push_back(correlation_source(c, out.dem.type_names[k]));
-    models.push_back(
-        make_model(c, out.dem.type_names[k], out.correlations.back(), types[k], fluid));
+    models.push_back(make_model(c, out.dem.type_names[k], out.correlations.back(), types[k], fluid,
+                                voidage_law));
   }
   out.coupling = std::make_unique<PointParticleCoupling>(
       flow, *out.dem.system, std::move(models), mode,

@@ -20,7 +20,10 @@
 namespace shapeflow::coupling {
 
 bool has_particles(const CaseFile& file);
-void declare_coupled_particle_keys(Schema& schema, const CaseFile& file);
+// `volume_averaged` (a dense bed, `shapeflow bed`): four-way and trilinear by default, and the
+// drag's voidage law (coupling.voidage_law).
+void declare_coupled_particle_keys(Schema& schema, const CaseFile& file,
+                                   bool volume_averaged = false);
 
 struct CoupledParticles {
   dem::DemRun dem;
@@ -31,6 +34,7 @@ struct CoupledParticles {
 // The DEM in the flow's box (walls where the flow has walls) with each rank owning the particles
 // in its cells. `speed`: the flow's velocity scale, for the contact time-step check.
 CoupledParticles build_coupled_particles(const Case& c, const CaseFile& file, CoupledFlow& flow,
-                                         double fluid_density, double speed);
+                                         double fluid_density, double speed,
+                                         bool volume_averaged = false);
 
 }  // namespace shapeflow::coupling

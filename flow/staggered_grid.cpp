@@ -5,7 +5,7 @@
 namespace shapeflow::flow {
 
 StaggeredGrid::StaggeredGrid(MPI_Comm comm, std::array<Axis, 3> axes, Boundaries boundaries,
-                             int stencil_width)
+                             int stencil_width, std::array<int, 3> layout)
     : comm_(comm),
       axes_(std::move(axes)),
       boundaries_(std::move(boundaries)),
@@ -18,9 +18,12 @@ StaggeredGrid::StaggeredGrid(MPI_Comm comm, std::array<Axis, 3> axes, Boundaries
     if (cells(d) < stencil_width && periodic(d))
       throw Error("a periodic direction needs at least as many cells as the stencil width");
   }
+  auto ranks = [&](int d) {
+    return layout[std::size_t(d)] > 0 ? layout[std::size_t(d)] : PETSC_DECIDE;
+  };
   PETSC_CHECK(DMDACreate3d(comm, type[0], type[1], type[2], DMDA_STENCIL_BOX, cells(0), cells(1),
-                           cells(2), PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE, 1, stencil_width,
-                           nullptr, nullptr, nullptr, dm_.out()));
+                           cells(2), ranks(0), ranks(1), ranks(2), 1, stencil_width, nullptr,
+                           nullptr, nullptr, dm_.out()));
   PETSC_CHECK(DMSetUp(dm_));
   PetscInt b[3], n[3], gb[3], gn[3];
   PETSC_CHECK(DMDAGetCorners(dm_, &b[0], &b[1], &b[2], &n[0], &n[1], &n[2]));

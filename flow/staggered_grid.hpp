@@ -26,8 +26,9 @@ struct IndexRange {
 
 class StaggeredGrid {
  public:
+  // `layout`: ranks along x, y, z (0: PETSc decides, as for all three by default).
   StaggeredGrid(MPI_Comm comm, std::array<Axis, 3> axes, Boundaries boundaries,
-                int stencil_width = 2);
+                int stencil_width = 2, std::array<int, 3> layout = {0, 0, 0});
 
   MPI_Comm comm() const { return comm_; }
   DM dm() const { return dm_; }

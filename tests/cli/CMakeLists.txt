@@ -30,3 +30,13 @@ shapeflow_test(test_channel_les_validation LABELS validation TIMEOUT 10800 SOURC
   test_channel_les_validation.cpp ../core/shapes/mesh_fixtures.cpp)
 target_compile_definitions(test_channel_les_validation PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
 add_dependencies(test_channel_les_validation shapeflow)
+
+# Short fluidized beds, on one rank and on two: regression, not under sanitizers.
+shapeflow_test(test_cli_bed LABELS regression SOURCES test_command_bed.cpp ../core/shapes/mesh_fixtures.cpp)
+target_compile_definitions(test_cli_bed PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
+add_dependencies(test_cli_bed shapeflow)
+
+# A fluidized bed carries its weight (a minute): make validate.
+shapeflow_test(test_bed_validation LABELS validation SOURCES test_bed_validation.cpp ../core/shapes/mesh_fixtures.cpp)
+target_compile_definitions(test_bed_validation PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
+add_dependencies(test_bed_validation shapeflow)

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/cli/cli_fixtures.hpp"
 #include "tests/cli/run_command.hpp"
 #include "tests/core/shapes/mesh_fixtures.hpp"
 
@@ -63,28 +64,12 @@ class ChannelCommand : public ::testing::Test {
     std::ofstream(path) << text;
     return path.string();
   }
-  nlohmann::json summary(const std::filesystem::path& run) {
-    return nlohmann::json::parse(std::ifstream(run / "summary.json"));
+  static nlohmann::json summary(const std::filesystem::path& run) {
+    return test::read_summary(run);
   }
-  static std::string read(const std::filesystem::path& file) {
-    std::stringstream s;
-    s << std::ifstream(file).rdbuf();
-    return s.str();
-  }
-  // The rows of a CSV file, as numbers.
+  static std::string read(const std::filesystem::path& file) { return test::read_text(file); }
   static std::vector<std::vector<double>> rows(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    std::string line;
-    std::getline(in, line);
-    std::vector<std::vector<double>> out;
-    while (std::getline(in, line)) {
-      std::vector<double> row;
-      std::stringstream s(line);
-      std::string cell;
-      while (std::getline(s, cell, ',')) row.push_back(std::stod(cell));
-      out.push_back(row);
-    }
-    return out;
+    return test::csv_rows(file);
   }
   static std::string with_mode(std::string text, const std::string& mode) {
     text.replace(text.find("MODE"), 4, mode);

@@ -1,0 +1,48 @@
+// A fluidized bed carries its weight (issue 8's application, the momentum balance every
+// fluidized-bed measurement rests on): above minimum fluidization the mean pressure drop over the
+// bed is its weight less its buoyancy per area of the distributor (Kunii & Levenspiel 1991,
+// Fluidization Engineering, ch. 3), and the bed stands higher than packed. The demo's slice of
+// the bed of studies/fluidized-bed/: 2,000 beads of 1.545 mm in 30 x 8 x 150 mm, air at 0.9 m/s
+// (1.8 U_mf by Wen & Yu), 0.6 s, averages over the last 0.3 s (a minute on one core).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/run_command.hpp"
+#include "tests/core/shapes/mesh_fixtures.hpp"
+
+namespace shapeflow {
+namespace {
+
+TEST(BedValidation, AFluidizedBedCarriesItsWeight) {
+  const auto dir = test::fresh_temp_dir("bed-validation");
+  const std::string study = std::string(SHAPEFLOW_SOURCE_DIR) + "/studies/fluidized-bed/";
+  const auto r = test::run(
+      "bed " + study + "spheres.toml -o " + (dir / "bed").string() +
+      " --set 'bed.size=[0.03,0.008,0.15]' --set 'bed.cells=[10,3,50]' --set run.end_time=0.6"
+      " --set run.statistics_start=0.3 --set output.probe_height=0.015"
+      " --set output.checkpoint_every=0 --set output.fields_every=0"
+      " --set types.beads.count=2000 --set 'types.beads.region_upper=[0.03,0.008,0.1]'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto s = nlohmann::json::parse(std::ifstream(dir / "bed" / "summary.json"));
+  const double carried = s["pressure_drop_over_weight"].get<double>();
+  const double height = s["bed_height_mean"].get<double>();
+  // Packed at a solid fraction of 0.6 (random close packing 0.64, loose 0.55), 2,000 beads stand
+  // 26.8 mm high.
+  const double packed = 2000 * M_PI * std::pow(1.545e-3, 3) / 6 / (0.03 * 0.008 * 0.6);
+  std::printf(
+      "pressure drop %.3f of the weight; bed height %.1f mm (packed %.1f mm); probe %.1f "
+      "+- %.1f Pa\n",
+      carried, 1e3 * height, 1e3 * packed, s["probe_pressure_mean"].get<double>(),
+      s["probe_pressure_std"].get<double>());
+  // The lowest cells' centres are 1.5 mm up (a layer of beads below them is not counted) and the
+  // walls' friction holds a little: 5%.
+  EXPECT_NEAR(carried, 1.0, 0.05);
+  EXPECT_GT(height, packed);  // expanded, bubbling
+  EXPECT_GT(s["probe_pressure_std"].get<double>(), 0.05 * s["probe_pressure_mean"].get<double>());
+}
+
+}  // namespace
+}  // namespace shapeflow
