@@ -1,10 +1,14 @@
 #include "cli/command.hpp"
 
-#include <algorithm>
+#include <mpi.h>
+#include <petscsys.h>
 
+#include <algorithm>
+#include <fstream>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/io/hdf5_file.hpp"
 
 namespace shapeflow::cli {
@@ -58,12 +62,24 @@ std::string case_without_run_and_output(const std::string& resolved) {
     if (section == "run" || section == "output") continue;
     std::string entry = line.substr(0, line.find(" # ["));
     entry.erase(entry.find_last_not_of(' ') + 1);
+    if (entry.rfind("processors ", 0) == 0) continue;  // the rank layout: any, on a restart
     entries.push_back(section + "." + entry);
   }
   std::sort(entries.begin(), entries.end());
   std::string kept;
   for (const auto& e : entries) kept += e + "\n";
   return kept;
+}
+
+std::vector<std::string> history_until(const std::filesystem::path& csv, double time) {
+  std::ifstream earlier(std::filesystem::exists(csv) ? csv : partial_path(csv));
+  std::vector<std::string> lines;
+  std::string line;
+  std::getline(earlier, line);  // the header
+  while (std::getline(earlier, line) && !line.empty() && std::stod(line) <= time * (1 + 1e-12))
+    lines.push_back(line);
+  MPI_Barrier(PETSC_COMM_WORLD);
+  return lines;
 }
 
 void check_restart_of(const std::filesystem::path& file, const std::string& case_text,
@@ -73,8 +89,8 @@ void check_restart_of(const std::filesystem::path& file, const std::string& case
   if (case_without_run_and_output(read_hdf5_string_attribute(file, "case")) !=
       case_without_run_and_output(case_text))
     throw InputError("--restart " + file.string() +
-                     ": the checkpoint is of another case (only [run] and [output] may change "
-                     "on a restart)");
+                     ": the checkpoint is of another case (only [run], [output] and the rank "
+                     "layout may change on a restart)");
   for (const std::string& name : companions)
     if (!std::filesystem::exists(file.parent_path() / name))
       throw InputError("--restart " + file.string() + ": no " + name + " beside it");

@@ -32,9 +32,13 @@ std::filesystem::path prepare_output_dir(const CommonOptions& options);
 // --initial-flow: the flow of another run's checkpoint on the same grid, the clock at zero.
 void start_flow_from(flow::NavierStokes& flow, const std::string& checkpoint);
 
-// The resolved case without its [run] and [output] sections, as sorted "section.key = value"
-// lines: what a restart may not change.
+// The resolved case without its [run] and [output] sections and its rank layout (the keys named
+// processors), as sorted "section.key = value" lines: what a restart may not change.
 std::string case_without_run_and_output(const std::string& resolved_toml);
+// A restart into the same folder keeps the history up to the checkpoint: the data lines of
+// `csv` (or, after a run that was stopped, of its partial file) up to `time`, read by every rank
+// before any rank writes there. Collective.
+std::vector<std::string> history_until(const std::filesystem::path& csv, double time);
 // --restart FILE: an input error unless FILE exists, holds the same case but for [run] and
 // [output], and has `companions` (e.g. particles_checkpoint.h5) beside it.
 void check_restart_of(const std::filesystem::path& file, const std::string& case_text,

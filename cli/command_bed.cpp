@@ -175,27 +175,23 @@ int run_bed(const BedOptions& options) {
 
   WindowSums window;
   const long statistics_from = std::lround(bed.statistics_start / dt);
+  // The history up to the checkpoint, and its window sums (every rank, for the summary).
+  const std::vector<std::string> earlier = options.restart.empty()
+                                               ? std::vector<std::string>{}
+                                               : history_until(dir / "history.csv", flow.time());
   std::ofstream history;
   if (Runtime::rank() == 0) {
     history.open(partial_path(dir / "history.csv"));
     history << "time,probe_pressure,pressure_drop,bed_height,mean_height,courant,"
                "poisson_iterations,mean_abs_cos_z\n";
   }
-  // A restart into the same folder keeps the history up to the checkpoint (and its window sums,
-  // which every rank reads, for the summary).
-  if (!options.restart.empty()) {
-    std::ifstream earlier(dir / "history.csv");
-    std::string line;
-    std::getline(earlier, line);
-    while (std::getline(earlier, line)) {
-      std::istringstream row(line);
-      double t, probe, drop, height;
-      char comma;
-      row >> t >> comma >> probe >> comma >> drop >> comma >> height;
-      if (t > flow.time() * (1 + 1e-12)) break;
-      if (history.is_open()) history << line << "\n";
-      if (t >= bed.statistics_start) window.add(probe, drop, height);
-    }
+  for (const std::string& line : earlier) {
+    std::istringstream row(line);
+    double t, probe, drop, height;
+    char comma;
+    row >> t >> comma >> probe >> comma >> drop >> comma >> height;
+    if (history.is_open()) history << line << "\n";
+    if (t >= bed.statistics_start) window.add(probe, drop, height);
   }
   const long total_steps = std::lround(bed.end_time / dt);
   auto every = [dt](double interval) {
@@ -204,7 +200,8 @@ int run_bed(const BedOptions& options) {
   const long checkpoint_every = every(c.real("output.checkpoint_every")),
              fields_every = every(c.real("output.fields_every")),
              history_every = c.integer("output.history_every");
-  dem::SnapshotSeries series;
+  dem::SnapshotSeries series =
+      options.restart.empty() ? dem::SnapshotSeries{} : dem::snapshots_until(dir, flow.time());
   auto write_snapshots = [&] {
     flow.write_fields(dir / fmt::format("fields_{:06d}.h5", flow.step_count()), case_text);
     dem::write_snapshot(dir, dem, case_text, series);

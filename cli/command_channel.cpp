@@ -209,18 +209,15 @@ int run_channel(const ChannelOptions& options) {
             : std::string("no soft contacts"),
         particles->coupling->sub_steps_per_load(), particles->dem.response_time);
 
+  const std::vector<std::string> earlier = options.restart.empty()
+                                               ? std::vector<std::string>{}
+                                               : history_until(dir / "history.csv", flow.time());
   std::ofstream history;
   if (Runtime::rank() == 0) {
     history.open(partial_path(dir / "history.csv"));
     history << "time,bulk_velocity,friction_velocity,re_tau,driving_acceleration,courant,"
                "poisson_iterations\n";
-    // A restart into the same folder keeps the history up to the checkpoint.
-    std::ifstream earlier(dir / "history.csv");
-    std::string line;
-    std::getline(earlier, line);
-    while (std::getline(earlier, line))
-      if (!options.restart.empty() && std::stod(line) <= flow.time() * (1 + 1e-12))
-        history << line << "\n";
+    for (const std::string& line : earlier) history << line << "\n";
   }
   const long total_steps = std::lround(ch.end_time / dt);
   auto every = [dt](double interval) {
@@ -230,7 +227,8 @@ int run_channel(const ChannelOptions& options) {
              fields_every = every(c.real("output.fields_every")),
              history_every = c.integer("output.history_every");
   const long statistics_from = std::lround(ch.statistics_start / dt);
-  dem::SnapshotSeries series;
+  dem::SnapshotSeries series =
+      options.restart.empty() ? dem::SnapshotSeries{} : dem::snapshots_until(dir, flow.time());
   auto write_snapshots = [&] {
     flow.write_fields(dir / fmt::format("fields_{:06d}.h5", flow.step_count()), case_text);
     if (dem) dem::write_snapshot(dir, *dem, case_text, series);

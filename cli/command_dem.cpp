@@ -116,7 +116,11 @@ int run_dem(const DemOptions& options) {
   const long output_every = every(run.output_interval), energy_every = every(run.energy_interval),
              checkpoint_every = every(run.checkpoint_interval);
 
-  dem::SnapshotSeries series;
+  // A restart into the same folder continues the series; its first snapshot (the checkpoint's
+  // state) takes the place of the earlier run's last.
+  dem::SnapshotSeries series = options.restart.empty()
+                                   ? dem::SnapshotSeries{}
+                                   : dem::snapshots_until(dir, system.time() * (1 - 1e-9));
   dem::EnergyLog energies(dir / "energies.csv");
   energies.write(system);
   write_snapshot(dir, system, case_text, series);

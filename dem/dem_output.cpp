@@ -40,6 +40,18 @@ void write_series(const std::filesystem::path& dir, const SnapshotSeries& series
 
 }  // namespace
 
+SnapshotSeries snapshots_until(const std::filesystem::path& dir, double time) {
+  SnapshotSeries series;
+  for (std::size_t k = 0;; ++k) {
+    const std::string name = fmt::format("particles_{:06d}", k);
+    if (!std::filesystem::exists(dir / (name + ".h5"))) break;
+    const double t = read_hdf5_attribute(dir / (name + ".h5"), "time");
+    if (t > time * (1 + 1e-12)) break;
+    series.snapshots.emplace_back(t, name + ".xmf");
+  }
+  return series;
+}
+
 void write_snapshot(const std::filesystem::path& dir, const DemSystem& system,
                     const std::string& case_text, SnapshotSeries& series) {
   const Particles& p = system.particles;

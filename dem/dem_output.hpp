@@ -18,6 +18,10 @@ struct SnapshotSeries {
 };
 void write_snapshot(const std::filesystem::path& dir, const DemSystem& system,
                     const std::string& case_text, SnapshotSeries& series);
+// The snapshots an earlier run wrote into `dir` up to `time` (particles_000000.h5 on, while they
+// run on with their times): a restart into the same folder continues the series after them
+// instead of writing over them.
+SnapshotSeries snapshots_until(const std::filesystem::path& dir, double time);
 
 class EnergyLog {
  public:

@@ -5,6 +5,7 @@
 #               (make demo: a few minutes on 2 cores)
 #   spheres, ellipsoids, both: the full bed (17,562 beads; 12,085 ellipsoids), 10 s each;
 #               restartable: a second call continues each run from its last checkpoint
+#               (to the case's end_time, or a later one: --set run.end_time=20 in run())
 set -euo pipefail
 build=${1:-build}
 python=${2:-/usr/bin/python3}
@@ -16,7 +17,7 @@ run() {  # CASE OUT [--set ...]
   local case=$1 out=$2
   shift 2
   local restart=()
-  [[ -f $out/checkpoint.h5 && ! -f $out/summary.json ]] && restart=(--restart "$out/checkpoint.h5")
+  [[ -f $out/checkpoint.h5 ]] && restart=(--restart "$out/checkpoint.h5")  # continue to end_time
   mpirun -n "$ranks" --oversubscribe "$build/bin/shapeflow" bed "$here/$case" -o "$out" \
     "${restart[@]}" "$@"
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/io/hdf5_file.hpp"
 #include "tests/cli/cli_fixtures.hpp"
 #include "tests/cli/run_command.hpp"
 #include "tests/core/shapes/mesh_fixtures.hpp"
@@ -136,11 +137,16 @@ TEST_F(BedCommand, RestartContinuesBitForBit) {
   ASSERT_EQ(test::run("bed " + c + " -o " + straight.string()).exit_code, 0);
   const auto first = test::run("bed " + c + " -o " + split.string() + " --set run.end_time=0.03");
   ASSERT_EQ(first.exit_code, 0) << first.output;
+  // As if the first part had been stopped: its history never renamed from its partial file.
+  std::filesystem::rename(split / "history.csv", split / ".history.csv.partial");
   const auto second = test::run("bed " + c + " -o " + split.string() + " --restart " +
                                 (split / "checkpoint.h5").string());
   ASSERT_EQ(second.exit_code, 0) << second.output;
   for (const char* f : {"history.csv", "voidage_profile.csv", "orientation.csv"})
     EXPECT_EQ(read(straight / f), read(split / f)) << f;
+  // The particle snapshots continue the first part's series instead of writing over it.
+  EXPECT_NEAR(read_hdf5_attribute(split / "particles_000000.h5", "time"), 0.03, 1e-9);
+  EXPECT_NEAR(read_hdf5_attribute(split / "particles_000001.h5", "time"), 0.05, 1e-9);
   // The restarted run's window sums come back from history.csv's ten printed digits.
   const double p1 = summary(straight)["probe_pressure_mean"].get<double>(),
                p2 = summary(split)["probe_pressure_mean"].get<double>();
