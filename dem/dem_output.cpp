@@ -149,9 +149,10 @@ void write_checkpoint(const std::filesystem::path& path, DemSystem& system,
   h5.attribute("code_version", code_version());
   h5.attribute("case", case_text);
   h5.attribute("format", "shapeflow-dem-checkpoint-2");
-  h5.write_rows(
-      "/time_steps",
-      first ? std::vector<double>{state.time, double(state.steps)} : std::vector<double>{}, 1);
+  h5.write_rows("/time_steps",
+                first ? std::vector<double>{state.time, double(state.steps), state.hard_collisions}
+                      : std::vector<double>{},
+                1);
   h5.write_rows("/particles/id",
                 rows(n, 1, [&](std::size_t i, auto& o) { o.push_back(double(p.id[i])); }), 1);
   h5.write_rows("/particles/type",
@@ -229,6 +230,7 @@ void read_checkpoint(const std::filesystem::path& path, DemSystem& system) {
   DemSystem::State state;
   state.time = ts[0];
   state.steps = long(ts[1]);
+  state.hard_collisions = ts.size() > 2 ? ts[2] : 0;  // earlier checkpoints did not keep them
   const auto points = read("/walls/point"), wall_history = read("/walls/history");
   for (std::size_t i = 0; i + 2 < points.size(); i += 3)
     state.wall_points.push_back({points[i], points[i + 1], points[i + 2]});

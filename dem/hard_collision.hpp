@@ -50,7 +50,8 @@ class HardCollisions {
   // Applies this step's collisions to this rank's particles; returns the collisions, a collision
   // with a ghost counting one half (its other half is on the ghost's rank).
   double resolve(const Step& step, const std::vector<NeighbourPair>& pairs);
-  double total() const { return total_; }  // collisions so far, this rank's share
+  double total() const { return total_; }               // collisions so far, this rank's share
+  void restore_total(double total) { total_ = total; }  // after a restart
 
  private:
   struct Candidate {

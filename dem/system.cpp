@@ -547,7 +547,8 @@ void DemSystem::step() {
 }
 
 DemSystem::State DemSystem::checkpoint() {
-  State s{time_, steps_, {}, keyed_wall_histories(), neighbours_.active_histories()};
+  State s{time_, steps_, {}, keyed_wall_histories(), neighbours_.active_histories(), hard_.total()};
+  MPI_Allreduce(MPI_IN_PLACE, &s.hard_collisions, 1, MPI_DOUBLE, MPI_SUM, decomposition_.comm());
   for (const auto& w : walls_) s.wall_points.push_back(w.point);
   // The next step rebuilds without ghosts first: the sub-spheres change, and the wall histories
   // wait by key for the rebuild, as after a restart.
@@ -572,6 +573,9 @@ void DemSystem::restore(const State& s) {
   wall_reference_.clear();
   neighbours_.restore(s.pair_history);
   ghosts_current_ = false;
+  int rank;
+  MPI_Comm_rank(decomposition_.comm(), &rank);
+  hard_.restore_total(rank == 0 ? s.hard_collisions : 0);  // each rank counts its share on
 }
 
 double DemSystem::halo() const {

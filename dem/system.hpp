@@ -98,8 +98,9 @@ class DemSystem {
     std::vector<Vec3> wall_points;
     std::vector<KeyedWallHistory> wall_history;
     std::vector<NeighbourList::KeyedHistory> pair_history;
+    double hard_collisions = 0;  // the run's, over all ranks (a restart gives them to rank 0)
   };
-  State checkpoint();
+  State checkpoint();  // collective
   void restore(const State& state);
   double time() const { return time_; }
   long step_count() const { return steps_; }

@@ -8,11 +8,14 @@
 #include <petscdmda.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <memory>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/shapes/primitives.hpp"
+#include "dem/dem_output.hpp"
 #include "dem/system.hpp"
 #include "dem/wall.hpp"
 
@@ -403,13 +406,26 @@ TEST(DistributedDem, HardCollisionsGiveTheSameGasAsOneRank) {
   MPI_Allreduce(MPI_IN_PLACE, &collisions, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   const Vec3 momentum_after = momentum(*system);
   const double kinetic_after = system->energies().translational;
+  // A restart carries the count on: its summary reports the whole run's collisions.
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("shapeflow_hard_gas_" + std::to_string(ranks) + "_ranks.h5");
+  write_checkpoint(file, *system, "");
+  auto restarted = make_hard_gas();
+  restarted->distribute(Decomposition::with_min_width(
+      MPI_COMM_WORLD, restarted->decomposition().domain(), restarted->halo()));
+  read_checkpoint(file, *restarted);
+  double carried = restarted->hard_collisions();
+  MPI_Allreduce(MPI_IN_PLACE, &carried, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Barrier(MPI_COMM_WORLD);
   if (world_rank() != 0) return;
   std::printf("%.0f collisions on %d ranks; translational energy %.4g -> %.4g J\n", collisions,
               ranks, kinetic_before, kinetic_after);
   ASSERT_EQ(c.particles, c.reference_particles);
   EXPECT_GT(c.moved, 10);
   EXPECT_GT(collisions, 50);
-  EXPECT_EQ(collisions, std::floor(collisions));   // both halves of every collision with a ghost
+  EXPECT_EQ(collisions, std::floor(collisions));  // both halves of every collision with a ghost
+  EXPECT_EQ(carried, collisions);
+  std::filesystem::remove(file);
   EXPECT_LT(kinetic_after, 0.9 * kinetic_before);  // e = 0.9 dissipates
   // Equal and opposite impulses: the momentum to rounding of the particles' (96 of them at
   // speeds up to 1.7 m/s).
