@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fluidized bed: pressure at the probe and its spectrum, bed height, voidage and orientations.
 
-Usage: plot_bed.py OUT.png LABEL=RUN_DIR [LABEL=RUN_DIR ...]
+Usage: plot_bed.py OUT.png LABEL=RUN_DIR [LABEL=RUN_DIR ...] [--until T]
 
 Reads history.csv, statistics.h5 and summary.json of `shapeflow bed` runs and draws, one colour per
 run: (a) the gas pressure at the probe (45 mm above the distributor) over time; (b) its power
@@ -9,7 +9,10 @@ spectral density over the statistics' window (Welch's method, 4 s segments or th
 shorter), with the dominant frequency marked; (c) the bed height over time; (d) the time-averaged
 voidage over height; (e) the distribution of |cos| of the elongated particles' axes to the
 vertical (1 everywhere for random orientations); (f) the mean |cos z| over time. Prints, per run,
-the mean and spread of the probe's pressure, the dominant frequency and the mean bed height.
+the mean and spread of the probe's pressure, the pressure drop over the weight, the dominant
+frequency and the mean bed height. `--until T` ends every run's time series at T seconds, so that
+runs of different lengths compare over the same window (the voidage and orientation averages are
+each run's own, over its statistics' window).
 """
 import json
 import pathlib
@@ -24,9 +27,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def load(run):
+def load(run, until=float("inf")):
     run = pathlib.Path(run)
     history = np.genfromtxt(run / "history.csv", delimiter=",", names=True)
+    history = history[history["time"] <= until]
     summary = json.loads((run / "summary.json").read_text())
     with h5py.File(run / "statistics.h5", "r") as f:
         profile = f["voidage_profile"][:]
@@ -48,13 +52,19 @@ def spectrum(t, p, start):
 
 
 def main():
-    if len(sys.argv) < 3:
+    args = sys.argv[1:]
+    until = float("inf")
+    if "--until" in args:
+        k = args.index("--until")
+        until = float(args[k + 1])
+        del args[k:k + 2]
+    if len(args) < 2:
         sys.exit(__doc__)
-    out = pathlib.Path(sys.argv[1])
-    runs = [a.split("=", 1) for a in sys.argv[2:]]
+    out = pathlib.Path(args[0])
+    runs = [a.split("=", 1) for a in args[1:]]
     fig, ax = plt.subplots(2, 3, figsize=(15, 8))
     for label, run in runs:
-        h, s, profile, orientation = load(run)
+        h, s, profile, orientation = load(run, until)
         start = s["statistics"]["from"]
         t = h["time"]
         (line,) = ax[0, 0].plot(t, h["probe_pressure"], lw=0.6, label=label)
@@ -70,9 +80,10 @@ def main():
                           label=label)
             ax[1, 2].plot(t, h["mean_abs_cos_z"], color=colour, lw=0.8, label=label)
         window = t >= start
-        print(f"{label}: t = {t[-1]:.2f} s, probe {h['probe_pressure'][window].mean():.1f} "
-              f"+- {h['probe_pressure'][window].std():.1f} Pa, pressure drop "
-              f"{s['pressure_drop_over_weight']:.3f} of the weight, dominant frequency "
+        drop = h["pressure_drop"][window].mean() / s["weight_per_area"]
+        print(f"{label}: {start:.2f} to {t[-1]:.2f} s, probe "
+              f"{h['probe_pressure'][window].mean():.1f} +- {h['probe_pressure'][window].std():.1f}"
+              f" Pa, pressure drop {drop:.3f} of the weight, dominant frequency "
               f"{dominant:.2f} Hz, bed height {1e3 * h['bed_height'][window].mean():.1f} mm, "
               f"mean |cos z| {s['orientation']['mean_abs_cos_z']:.3f}, "
               f"{s['simulated_seconds_per_wall_hour']:.3g} simulated s per hour")
