@@ -14,7 +14,7 @@
 #include "flow/field_access.hpp"
 #include "flow/grid_loops.hpp"
 #include "flow/laplacian.hpp"
-#include "flow/poisson_fft.hpp"
+#include "flow/poisson_direct.hpp"
 
 namespace shapeflow::flow {
 
@@ -283,21 +283,26 @@ void NavierStokes::assemble_poisson_matrix() {
   }
   create_solver(grid_.comm(), poisson_matrix_, "poisson_", KSPCG, structured ? PCPFMG : PCHYPRE,
                 poisson_solver_);
-  // Two periodic, uniform directions: the direct FFT solver (-poisson_solver krylov keeps CG).
+  // A direction that is not periodic, and dense transforms of modest size along the others:
+  // the direct solver (FFTs along periodic, uniform directions, eigenvectors along the others;
+  // -poisson_solver krylov keeps CG, -poisson_solver direct takes it whatever the transforms'
+  // size; fft is direct's older name).
   char solver[32] = "auto";
   PETSC_CHECK(
       PetscOptionsGetString(nullptr, nullptr, "-poisson_solver", solver, sizeof solver, nullptr));
-  const std::string choice = solver;
-  if (choice != "auto" && choice != "fft" && choice != "krylov")
-    throw Error("-poisson_solver " + choice + ": expected auto, fft or krylov");
-  const bool fft_applies = FftPoisson::line_direction(grid_) >= 0;
-  if (choice == "fft" && (!fft_applies || volume_averaged_))
+  std::string choice = solver;
+  if (choice == "fft") choice = "direct";
+  if (choice != "auto" && choice != "direct" && choice != "krylov")
+    throw Error("-poisson_solver " + std::string(solver) + ": expected auto, direct or krylov");
+  const int limit = choice == "direct" ? -1 : DirectPoisson::automatic_dense_limit;
+  const bool direct_applies = DirectPoisson::line_direction(grid_, limit) >= 0;
+  if (choice == "direct" && (!direct_applies || volume_averaged_))
     throw Error(
-        "-poisson_solver fft: the grid needs two periodic, uniform directions and a "
-        "non-periodic third, and a flow that is not volume-averaged");
-  fft_poisson_.reset();
-  if (choice != "krylov" && fft_applies && !volume_averaged_)
-    fft_poisson_ = std::make_unique<FftPoisson>(grid_);
+        "-poisson_solver direct: the grid needs a direction that is not periodic, and a flow "
+        "that is not volume-averaged");
+  direct_poisson_.reset();
+  if (choice != "krylov" && direct_applies && !volume_averaged_)
+    direct_poisson_ = std::make_unique<DirectPoisson>(grid_);
 }
 
 NavierStokes::~NavierStokes() = default;
@@ -462,8 +467,8 @@ void NavierStokes::project() {
   PETSC_CHECK(MatGetNullSpace(poisson_matrix_, &constants));
   PETSC_CHECK(MatNullSpaceRemove(constants, poisson_rhs_));
   const double poisson_started = MPI_Wtime();
-  if (fft_poisson_) {  // direct: the residual is reported, there are no iterations
-    fft_poisson_->solve(poisson_rhs_, phi_);
+  if (direct_poisson_) {  // the residual is reported, there are no iterations
+    direct_poisson_->solve(poisson_rhs_, phi_);
     PETSC_CHECK(MatMult(poisson_matrix_, phi_, work_));
     PETSC_CHECK(VecAXPY(work_, -1.0, poisson_rhs_));
     PETSC_CHECK(VecNorm(work_, NORM_2, &poisson_.residual));

@@ -4,7 +4,8 @@
 //   predict   (u* - u^n)/dt = -(3/2 N^n - 1/2 N^(n-1)) + nu/2 lap(u* + u^n) - grad p^n + f
 //             (Adams-Bashforth 2 for convection, Crank-Nicolson for viscosity: one KSP solve per
 //             component),
-//   project   lap(phi) = div(u*) / dt        (KSP, CG + BoomerAMG by default),
+//   project   lap(phi) = div(u*) / dt        (the direct solver of poisson_direct.hpp where a
+//                                             direction is not periodic, else CG + multigrid),
 //   correct   u^(n+1) = u* - dt grad(phi),   p^(n+1) = p^n + phi.
 // The first step takes N^(n-1) = N^n. Pressures are kinematic (p / rho). Solver settings come from
 // the PETSc options database under the prefixes velocity_ and poisson_
@@ -190,10 +191,10 @@ class NavierStokes {
   PetscMatHandle poisson_matrix_;
   std::array<PetscKspHandle, 3> momentum_solver_;
   PetscKspHandle poisson_solver_;
-  std::unique_ptr<class FftPoisson> fft_poisson_;  // the direct solver, where it applies
-  std::unique_ptr<SubgridModel> subgrid_;          // none in DNS
-  PetscVecHandle eddy_viscosity_;                  // nu_SGS at the cell centres (LES)
-  SubgridStress subgrid_stress_;                   // its stresses, tabulated each step
+  std::unique_ptr<class DirectPoisson> direct_poisson_;  // where it applies
+  std::unique_ptr<SubgridModel> subgrid_;                // none in DNS
+  PetscVecHandle eddy_viscosity_;                        // nu_SGS at the cell centres (LES)
+  SubgridStress subgrid_stress_;                         // its stresses, tabulated each step
   // The normal velocity on each non-periodic side, over this rank's ghosted range across the
   // side: prescribed, or evolving by the convective outflow condition.
   struct SideValues {
