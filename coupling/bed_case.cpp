@@ -147,10 +147,8 @@ BedSetup build_bed(const Case& c, MPI_Comm comm) {
   s.time_step = c.real("run.time_step") > 0
                     ? c.real("run.time_step")
                     : c.real("run.courant") * narrowest / (4 * bed.inflow_velocity);
-  // The viscous number dt nu sum_d 1/h_d^2: explicit (no solves) where AB2 allows it.
-  double inverse_squares = 0;
-  for (int d = 0; d < 3; ++d) inverse_squares += 1 / std::pow(grid.axis(d).smallest_width(), 2);
-  s.viscous = s.time_step * s.viscosity * inverse_squares <= 0.2
+  // Explicit (no solves) where AB2 allows it with a margin.
+  s.viscous = flow::viscous_number(grid, s.viscosity, s.time_step) <= 0.2
                   ? flow::FlowSettings::Viscous::explicit_ab2
                   : flow::FlowSettings::Viscous::crank_nicolson;
   bed.end_time = c.real("run.end_time");

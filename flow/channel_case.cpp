@@ -154,10 +154,7 @@ ChannelSetup build_channel(const Case& c, MPI_Comm comm) {
                       0.15 * ub / ch.grid->axis(2).smallest_width();
   s.time_step =
       c.real("run.time_step") > 0 ? c.real("run.time_step") : c.real("run.courant") / rate;
-  // The viscous number dt nu sum_d 1/h_d^2 at the smallest cells (NavierStokes::viscous_number).
-  double inverse_squares = 0;
-  for (int d = 0; d < 3; ++d) inverse_squares += 1 / std::pow(ch.grid->axis(d).smallest_width(), 2);
-  const double viscous_number = s.time_step * s.viscosity * inverse_squares;
+  const double viscous_number = flow::viscous_number(*ch.grid, s.viscosity, s.time_step);
   const std::string& viscous = c.string("flow.viscous_term");
   const bool explicit_viscous =
       viscous == "explicit" || (viscous == "auto" && viscous_number <= 0.2);

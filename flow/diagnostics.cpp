@@ -62,10 +62,14 @@ void NavierStokes::check_stability() const {
   throw Error(text);
 }
 
-double NavierStokes::viscous_number() const {
+double viscous_number(const StaggeredGrid& grid, double viscosity, double time_step) {
   double sum = 0;
-  for (int d = 0; d < 3; ++d) sum += 1 / std::pow(grid_.axis(d).smallest_width(), 2);
-  return settings_.time_step * settings_.viscosity * sum;
+  for (int d = 0; d < 3; ++d) sum += 1 / std::pow(grid.axis(d).smallest_width(), 2);
+  return time_step * viscosity * sum;
+}
+
+double NavierStokes::viscous_number() const {
+  return flow::viscous_number(grid_, settings_.viscosity, settings_.time_step);
 }
 
 double NavierStokes::largest_divergence() const {

@@ -29,6 +29,10 @@ class Hdf5Writer;
 
 namespace shapeflow::flow {
 
+// dt nu sum_d 1/h_d^2 at the smallest cells: at most 1/4 for the explicit viscous term (AB2's
+// stability limit); the case readers choose the viscous term by it before a solver exists.
+double viscous_number(const StaggeredGrid& grid, double viscosity, double time_step);
+
 struct FlowSettings {
   double viscosity = 1.0;  // kinematic, m^2/s
   double time_step = 1e-3;
