@@ -223,7 +223,7 @@ int run_ibm(const IbmOptions& ibm_options) {
     if (t >= 2 * p.steady_window) {
       previous = window(samples, t - 2 * p.steady_window, t - p.steady_window);
       last = window(samples, t - p.steady_window, t);
-      if (steady(previous, last, p.steady_tolerance)) {
+      if (t >= p.steady_after && steady(previous, last, p.steady_tolerance)) {
         converged = true;
         break;
       }

@@ -99,6 +99,14 @@ void declare_ibm_keys(Schema& s, const CaseFile& file) {
       .describe(
           "the averaging window, in flow-through times (domain length / U; rotation: domain "
           "width / the largest surface speed): steady when two successive windows agree");
+  s.real("run.steady_after")
+      .with_unit("d_eq/U")
+      .at_least(-1)
+      .by_default(-1.0)
+      .describe(
+          "no steady stop before this time: a wake that turns unsteady first looks steady while "
+          "its instability grows from the start's puff; -1: 150 where the start carries the "
+          "puff (flow.initial_perturbation), else 0");
   s.integer("run.shedding_periods")
       .at_least(2)
       .by_default(std::int64_t{5})
@@ -208,7 +216,12 @@ SingleParticle build_single_particle(const Case& c, MPI_Comm comm) {
   p.flow_through_time =
       p.rotation ? 2 * p.domain.lateral * d / speed : (p.domain.upstream + p.domain.downstream) * d;
   p.steady_window = c.real("run.steady_window") * p.flow_through_time;
-  if (p.end_time == 0) p.end_time = 5 * p.flow_through_time;
+  // A sphere's wake at Re 300 passes the steady test at t = 28 (two windows of 12 d/U agree
+  // while the lift is still growing from the puff) and sheds from t ~ 60 on (studies/ibm).
+  const double steady_after = c.real("run.steady_after");
+  p.steady_after = steady_after < 0 ? (p.initial_perturbation > 0 ? 150 * d : 0) : steady_after * d;
+  if (p.end_time == 0)
+    p.end_time = std::max(5 * p.flow_through_time, p.steady_after + 2 * p.steady_window);
   p.steady_tolerance = c.real("run.steady_tolerance");
   p.output_every = long(c.integer("output.forces_every"));
   p.shedding_periods = int(c.integer("run.shedding_periods"));

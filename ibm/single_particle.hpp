@@ -32,6 +32,7 @@ struct SingleParticle {
   Vec3 axis = Vec3::UnitZ();   // the symmetry axis in the world frame
   Vec3 omega = Vec3::Zero();   // the rotation (rotation mode)
   double end_time = 0, steady_tolerance = 0, steady_window = 0;
+  double steady_after = 0;  // no steady stop before this time (an unsteady wake grows first)
   long output_every = 1;
   double flow_through_time = 0;      // the domain's length over the stream speed
   double initial_perturbation = 0;   // the start's sideways puff, a fraction of U

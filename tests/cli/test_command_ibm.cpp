@@ -179,6 +179,29 @@ TEST_F(IbmCommand, StartPerturbationBreaksTheSymmetryFromRe200) {
   EXPECT_LT(std::abs(summary(plain)["CL"].get<double>()), 1e-6);
 }
 
+// From Re = 200 the start carries the puff, and the steady test waits (run.steady_after, 150 d/U
+// by default) for an instability to grow: with a window of 0.1 d/U and a tolerance no signal can
+// miss, the run at Re 50 stops at the first test (t = 0.2), the one at Re 300 only at its end
+// time, or from the time steady_after gives.
+TEST_F(IbmCommand, SteadyStopWaitsWhereTheWakeMayTurnUnsteady) {
+  const std::string c = write_case(sphere);
+  const std::string quick = " --set run.steady_window=0.02 --set run.steady_tolerance=10";
+  const auto low = dir / "re50", high = dir / "re300", waited = dir / "re300-after";
+  ASSERT_EQ(test::run("ibm " + c + quick + " -o " + low.string()).exit_code, 0);
+  ASSERT_EQ(
+      test::run("ibm " + c + quick + " --set flow.reynolds=300 -o " + high.string()).exit_code, 0);
+  ASSERT_EQ(test::run("ibm " + c + quick +
+                      " --set flow.reynolds=300 --set run.steady_after=0.5 -o " + waited.string())
+                .exit_code,
+            0);
+  EXPECT_TRUE(summary(low)["converged"].get<bool>());
+  EXPECT_NEAR(summary(low)["time"].get<double>(), 0.2, 0.05);
+  EXPECT_FALSE(summary(high)["converged"].get<bool>());
+  EXPECT_NEAR(summary(high)["time"].get<double>(), 1.0, 0.05);
+  EXPECT_TRUE(summary(waited)["converged"].get<bool>());
+  EXPECT_NEAR(summary(waited)["time"].get<double>(), 0.5, 0.05);
+}
+
 TEST_F(IbmCommand, BadInputIsRefusedBeforeAnyOutput) {
   const std::string c = write_case(sphere);
   for (const std::string set : {"flow.reynolds=-1", "ibm.kernel=roma",
