@@ -166,7 +166,13 @@ void DirectPoisson::build_modes(Modes& m, int direction, bool fastest, int plane
   m.fft = periodic_and_uniform(grid_, direction);
   const int n1 = grid_.cells(q_ == 0 ? 1 : 0), n2 = grid_.cells(q_ == 2 ? 1 : 2);
   if (m.fft) {
-    m.eigenvalues = periodic_eigenvalues(m.n, grid_.axis(direction).width(0));
+    const double h = grid_.axis(direction).width(0);
+    for (int i = 0; i < m.n; ++i)  // the eigenvalues below are those of this operator
+      if (!close(tables_[direction].lower[i] * h * h, 1) ||
+          !close(tables_[direction].upper[i] * h * h, 1))
+        throw Error("the direct pressure solver: the Laplacian along periodic direction " +
+                    std::to_string(direction) + " is not the uniform second difference");
+    m.eigenvalues = periodic_eigenvalues(m.n, h);
     m.scale = 1.0 / m.n;
     if (planes == 0) return;
     std::vector<double> buffer(std::size_t(planes) * n1 * n2);
