@@ -14,8 +14,9 @@ namespace shapeflow::ibm {
 
 // The box, in particle diameters, for a Reynolds number: a disturbance decays as 1/r up to the
 // Oseen length d / Re and faster beyond it, so the lateral half-width W grows as Re falls,
-// W = clamp(20 / sqrt(Re), 4, 20) d; upstream W, downstream 2 W. Preliminary: at Re = 20 doubling
-// the box lowers C_D by 1.9% (docs/validation.md), so the rule is tight at low Re.
+// W = clamp(20 / sqrt(Re), 4, 20) d; upstream W, downstream 2 W. Preliminary: doubling the box
+// lowers C_D by 1.9% at Re = 20 and 1.7% at Re = 100 (docs/validation.md): the floor of 4 d is
+// tight.
 struct DomainSize {
   double upstream = 0, downstream = 0, lateral = 0;  // in d_eq
 };
