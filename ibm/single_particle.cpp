@@ -216,8 +216,8 @@ SingleParticle build_single_particle(const Case& c, MPI_Comm comm) {
   p.flow_through_time =
       p.rotation ? 2 * p.domain.lateral * d / speed : (p.domain.upstream + p.domain.downstream) * d;
   p.steady_window = c.real("run.steady_window") * p.flow_through_time;
-  // A sphere's wake at Re 300 passes the steady test at t = 28 (two windows of 12 d/U agree
-  // while the lift is still growing from the puff) and sheds from t ~ 60 on (studies/ibm).
+  // A sphere's wake at Re 300 (d/h = 8) passed the steady test at t = 28, two windows of 12 d/U
+  // after the start: too soon for an instability to grow from the puff (docs/ibm.md).
   const double steady_after = c.real("run.steady_after");
   p.steady_after = steady_after < 0 ? (p.initial_perturbation > 0 ? 150 * d : 0) : steady_after * d;
   if (p.end_time == 0)
