@@ -310,6 +310,7 @@ void DirectPoisson::solve(Vec b, Vec phi) {
     PetscScalar* data;
     PETSC_CHECK(VecGetArray(lines_, &data));
     std::vector<double> c(nq_), d(nq_);  // the Thomas algorithm's modified coefficients
+    const std::vector<double>&lower = tables_[q_].lower, &upper = tables_[q_].upper;
     for (int b2 = p2_range_[0]; b2 < p2_range_[1]; ++b2)
       for (int a = 0; a < n1; ++a) {
         double* f = data + (std::size_t(b2 - p2_range_[0]) * n1 + a) * nq_;
@@ -318,7 +319,6 @@ void DirectPoisson::solve(Vec b, Vec phi) {
         // mode (lambda = 0, singular) phi_0 = 0 instead of the first row, which holds anyway
         // as the right-hand side sums to zero.
         const bool singular = a == 0 && b2 == 0;
-        const std::vector<double>&lower = tables_[q_].lower, &upper = tables_[q_].upper;
         double diagonal = singular ? 1 : lower[0] + upper[0] + lambda;
         c[0] = singular ? 0 : -upper[0] / diagonal;
         d[0] = singular ? 0 : f[0] / diagonal;
