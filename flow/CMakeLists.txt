@@ -17,6 +17,6 @@ add_library(shapeflow_flow
   field_output.cpp
   checkpoint.cpp
   voidage_projection.cpp
-  poisson_direct.cpp
+  direct_solver.cpp
 )
 target_link_libraries(shapeflow_flow PUBLIC shapeflow_core PRIVATE PkgConfig::FFTW3)

@@ -22,6 +22,10 @@ StencilRow laplacian_row(const StaggeredGrid& grid, int c, const std::array<int,
   for (int e = 0; e < 3; ++e) row.volume *= grid.control_width(c, e, index[e]);
   const std::array<int, 3> centre{0, 0, 0};
   for (int d = 0; d < 3; ++d) {
+    auto add_centre = [&](double weight) {
+      row.add(centre, weight);
+      row.centre_along[d] += weight;
+    };
     const double area = row.volume / grid.control_width(c, d, index[d]);
     const int n = grid.cells(d);
     for (int s : {-1, 1}) {
@@ -37,7 +41,7 @@ StencilRow laplacian_row(const StaggeredGrid& grid, int c, const std::array<int,
         const double y0 = std::abs(grid.node(c, d, index[d]) - side);
         if (n == 1) {  // no second node: the linear gradient
           row.add(offset, area / y0, true);
-          row.add(centre, -area / y0);
+          add_centre(-area / y0);
           continue;
         }
         // du/dy(0) of the quadratic through (0, u_b), (y0, u_0), (y1, u_1); the outward flux
@@ -47,14 +51,14 @@ StencilRow laplacian_row(const StaggeredGrid& grid, int c, const std::array<int,
         std::array<int, 3> inward{0, 0, 0};
         inward[d] = -s;
         row.add(offset, area * (y1 * y1 - y0 * y0) / D, true);
-        row.add(centre, -area * y1 * y1 / D);
+        add_centre(-area * y1 * y1 / D);
         row.add(inward, area * y0 * y0 / D);
         continue;
       }
       const double distance = std::abs(grid.node(c, d, neighbour) - grid.node(c, d, index[d]));
       const double w = area / distance;
       row.add(offset, w, c == d && grid.boundary_face(c, neighbour));
-      row.add(centre, -w);
+      add_centre(-w);
     }
   }
   return row;

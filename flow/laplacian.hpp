@@ -25,6 +25,9 @@ struct StencilRow {
   std::array<StencilEntry, 10> entries{};
   int size = 0;
   double volume = 0;  // of the control volume
+  // The centre weight's share from each direction's two faces (their sum is the centre entry):
+  // what the direct solver needs to read a row as a sum of one-dimensional operators.
+  std::array<double, 3> centre_along{};
   void add(const std::array<int, 3>& offset, double weight, bool known = false);
 };
 

@@ -11,10 +11,10 @@
 #include "flow/les/subgrid_stress.hpp"
 
 #include "flow/convection.hpp"
+#include "flow/direct_solver.hpp"
 #include "flow/field_access.hpp"
 #include "flow/grid_loops.hpp"
 #include "flow/laplacian.hpp"
-#include "flow/poisson_direct.hpp"
 
 namespace shapeflow::flow {
 
@@ -31,6 +31,27 @@ void create_solver(MPI_Comm comm, Mat matrix, const char* prefix, KSPType type, 
   PETSC_CHECK(KSPSetTolerances(ksp, 1e-8, 1e-50, PETSC_DEFAULT, 1000));
   PETSC_CHECK(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE));
   PETSC_CHECK(KSPSetFromOptions(ksp));
+}
+
+// -OPTION auto|direct|krylov (the Poisson's fft is direct's older name).
+std::string solver_choice(const char* option) {
+  char solver[32] = "auto";
+  PETSC_CHECK(PetscOptionsGetString(nullptr, nullptr, option, solver, sizeof solver, nullptr));
+  std::string choice = solver;
+  if (choice == "fft") choice = "direct";
+  if (choice != "auto" && choice != "direct" && choice != "krylov")
+    throw Error(std::string(option) + " " + solver + ": expected auto, direct or krylov");
+  return choice;
+}
+
+// A direct solve has no iterations; its residual is reported.
+SolveReport direct_solve(DirectSolver& solver, Mat matrix, Vec rhs, Vec solution, Vec work) {
+  solver.solve(rhs, solution);
+  SolveReport report;
+  PETSC_CHECK(MatMult(matrix, solution, work));
+  PETSC_CHECK(VecAXPY(work, -1.0, rhs));
+  PETSC_CHECK(VecNorm(work, NORM_2, &report.residual));
+  return report;
 }
 
 SolveReport solve(KSP ksp, Vec rhs, Vec solution, const char* what, long step) {
@@ -234,6 +255,25 @@ void NavierStokes::assemble_momentum_matrices() {
     PETSC_CHECK(MatAssemblyEnd(momentum_[c], MAT_FINAL_ASSEMBLY));
     create_solver(grid_.comm(), momentum_[c], "velocity_", KSPGMRES, PCJACOBI, momentum_solver_[c]);
   }
+  // Where the viscous number is large the Jacobi-preconditioned iterations grow with it (200 and
+  // more at Re 0.1 in the DNS box) while a direct solve costs the same at any viscous number:
+  // -velocity_solver auto takes it from automatic_viscous_number on (docs/flow.md), direct
+  // wherever it applies, krylov never.
+  const std::string choice = solver_choice("-velocity_solver");
+  const bool implicit = settings_.viscous != FlowSettings::Viscous::explicit_ab2;
+  const int limit = choice == "direct" ? -1 : DirectSolver::automatic_dense_limit;
+  bool applies = implicit;
+  for (int c = 0; c < 3; ++c) applies &= DirectSolver::line_direction(grid_, c, limit) >= 0;
+  if (choice == "direct" && !applies)
+    throw Error(
+        "-velocity_solver direct: the grid needs a direction that is not periodic, and the "
+        "viscous term implicit");
+  const bool direct =
+      applies &&
+      (choice == "direct" || (choice == "auto" && viscous_number() >= automatic_viscous_number));
+  for (int c = 0; c < 3; ++c)
+    direct_velocity_[c] =
+        direct ? std::make_unique<DirectSolver>(grid_, c, 1 / dt, 0.5 * nu) : nullptr;
 }
 
 // -L for the pressure correction (symmetric positive semi-definite; the constants are its null
@@ -287,22 +327,16 @@ void NavierStokes::assemble_poisson_matrix() {
   // the direct solver (FFTs along periodic, uniform directions, eigenvectors along the others;
   // -poisson_solver krylov keeps CG, -poisson_solver direct takes it whatever the transforms'
   // size; fft is direct's older name).
-  char solver[32] = "auto";
-  PETSC_CHECK(
-      PetscOptionsGetString(nullptr, nullptr, "-poisson_solver", solver, sizeof solver, nullptr));
-  std::string choice = solver;
-  if (choice == "fft") choice = "direct";
-  if (choice != "auto" && choice != "direct" && choice != "krylov")
-    throw Error("-poisson_solver " + std::string(solver) + ": expected auto, direct or krylov");
-  const int limit = choice == "direct" ? -1 : DirectPoisson::automatic_dense_limit;
-  const bool direct_applies = DirectPoisson::line_direction(grid_, limit) >= 0;
+  const std::string choice = solver_choice("-poisson_solver");
+  const int limit = choice == "direct" ? -1 : DirectSolver::automatic_dense_limit;
+  const bool direct_applies = DirectSolver::line_direction(grid_, pressure, limit) >= 0;
   if (choice == "direct" && (!direct_applies || volume_averaged_))
     throw Error(
         "-poisson_solver direct: the grid needs a direction that is not periodic, and a flow "
         "that is not volume-averaged");
   direct_poisson_.reset();
   if (choice != "krylov" && direct_applies && !volume_averaged_)
-    direct_poisson_ = std::make_unique<DirectPoisson>(grid_);
+    direct_poisson_ = std::make_unique<DirectSolver>(grid_, pressure, 0.0, 1.0);
 }
 
 NavierStokes::~NavierStokes() = default;
@@ -418,7 +452,10 @@ void NavierStokes::predict() {
       velocity_reports_[c] = SolveReport{};
       continue;
     }
-    velocity_reports_[c] = solve(momentum_solver_[c], rhs_[c], velocity_[c], "velocity", steps_);
+    velocity_reports_[c] =
+        direct_velocity_[c]
+            ? direct_solve(*direct_velocity_[c], momentum_[c], rhs_[c], velocity_[c], work_)
+            : solve(momentum_solver_[c], rhs_[c], velocity_[c], "velocity", steps_);
   }
   const double implicit_started = MPI_Wtime();
   apply_implicit_forcing();
@@ -467,15 +504,9 @@ void NavierStokes::project() {
   PETSC_CHECK(MatGetNullSpace(poisson_matrix_, &constants));
   PETSC_CHECK(MatNullSpaceRemove(constants, poisson_rhs_));
   const double poisson_started = MPI_Wtime();
-  if (direct_poisson_) {  // the residual is reported, there are no iterations
-    direct_poisson_->solve(poisson_rhs_, phi_);
-    PETSC_CHECK(MatMult(poisson_matrix_, phi_, work_));
-    PETSC_CHECK(VecAXPY(work_, -1.0, poisson_rhs_));
-    PETSC_CHECK(VecNorm(work_, NORM_2, &poisson_.residual));
-    poisson_.iterations = 0;
-  } else {
-    poisson_ = solve(poisson_solver_, poisson_rhs_, phi_, "pressure", steps_);
-  }
+  poisson_ = direct_poisson_
+                 ? direct_solve(*direct_poisson_, poisson_matrix_, poisson_rhs_, phi_, work_)
+                 : solve(poisson_solver_, poisson_rhs_, phi_, "pressure", steps_);
   timings_.poisson += MPI_Wtime() - poisson_started;
   timings_.poisson_iterations += poisson_.iterations;
   {

@@ -2,10 +2,11 @@
 // Incompressible Navier-Stokes on the staggered grid by an incremental pressure-correction
 // projection (Kim & Moin 1985; van Kan 1986), second order in time:
 //   predict   (u* - u^n)/dt = -(3/2 N^n - 1/2 N^(n-1)) + nu/2 lap(u* + u^n) - grad p^n + f
-//             (Adams-Bashforth 2 for convection, Crank-Nicolson for viscosity: one KSP solve per
-//             component),
-//   project   lap(phi) = div(u*) / dt        (the direct solver of poisson_direct.hpp where a
-//                                             direction is not periodic, else CG + multigrid),
+//             (Adams-Bashforth 2 for convection, Crank-Nicolson for viscosity: one solve per
+//             component, GMRES + Jacobi, or the direct solver of direct_solver.hpp where the
+//             viscous number makes Jacobi slow),
+//   project   lap(phi) = div(u*) / dt        (the direct solver where a direction is not
+//                                             periodic, else CG + multigrid),
 //   correct   u^(n+1) = u* - dt grad(phi),   p^(n+1) = p^n + phi.
 // The first step takes N^(n-1) = N^n. Pressures are kinematic (p / rho). Solver settings come from
 // the PETSc options database under the prefixes velocity_ and poisson_
@@ -105,6 +106,9 @@ class NavierStokes {
   double largest_divergence() const;
   // dt nu sum_d 1/h_d^2 at the smallest cells: at most 1/4 for the explicit viscous term.
   double viscous_number() const;
+  // From this viscous number on the Crank-Nicolson velocity solves are direct where they can be
+  // (-velocity_solver auto; docs/flow.md has the measurement that sets it).
+  static constexpr double automatic_viscous_number = 0.5;
   // The largest |u_c| dt / h_c over the unknowns, and where it is.
   double courant_number(Vec3* where = nullptr) const;
   double kinetic_energy() const;
@@ -195,10 +199,11 @@ class NavierStokes {
   PetscMatHandle poisson_matrix_;
   std::array<PetscKspHandle, 3> momentum_solver_;
   PetscKspHandle poisson_solver_;
-  std::unique_ptr<class DirectPoisson> direct_poisson_;  // where it applies
-  std::unique_ptr<SubgridModel> subgrid_;                // none in DNS
-  PetscVecHandle eddy_viscosity_;                        // nu_SGS at the cell centres (LES)
-  SubgridStress subgrid_stress_;                         // its stresses, tabulated each step
+  std::unique_ptr<class DirectSolver> direct_poisson_;                  // where it applies
+  std::array<std::unique_ptr<class DirectSolver>, 3> direct_velocity_;  // where it pays
+  std::unique_ptr<SubgridModel> subgrid_;                               // none in DNS
+  PetscVecHandle eddy_viscosity_;  // nu_SGS at the cell centres (LES)
+  SubgridStress subgrid_stress_;   // its stresses, tabulated each step
   // The normal velocity on each non-periodic side, over this rank's ghosted range across the
   // side: prescribed, or evolving by the convective outflow condition.
   struct SideValues {

@@ -1,4 +1,4 @@
-#include "flow/poisson_direct.hpp"
+#include "flow/direct_solver.hpp"
 
 #include <fftw3.h>
 #include <petscao.h>
@@ -53,47 +53,63 @@ bool close(double a, double b) {
 }
 }  // namespace
 
-// The Laplacian's weights to the two neighbours along d per unit volume, read from the rows of
-// the cells (i, 0, 0) and its permutations (0 beyond a side).
-DirectPoisson::Tridiagonal DirectPoisson::per_volume_operator(const StaggeredGrid& grid, int d) {
+// -L per unit volume along d, read from the rows through a reference unknown (the first, or the
+// first after a prescribed boundary face) with its index along d varied.
+DirectSolver::Tridiagonal DirectSolver::per_volume_operator(int d) const {
+  std::array<int, 3> reference{0, 0, 0};
+  if (component_ < 3 && grid_.boundary_face(component_, 0) && grid_.cells(component_) > 1)
+    reference[component_] = 1;
   Tridiagonal t;
-  for (int i = 0; i < grid.cells(d); ++i) {
-    std::array<int, 3> idx{0, 0, 0};
+  for (int i = 0; i < grid_.cells(d); ++i) {
+    std::array<int, 3> idx = reference;
     idx[d] = i;
-    const StencilRow row = laplacian_row(grid, pressure, idx);
+    const StencilRow row = laplacian_row(grid_, component_, idx);
     double lower = 0, upper = 0;
     for (int e = 0; e < row.size; ++e) {
       const StencilEntry& entry = row.entries[e];
-      if (entry.offset[d] == -1) lower = entry.weight / row.volume;
-      if (entry.offset[d] == 1) upper = entry.weight / row.volume;
+      if (entry.known) continue;  // a prescribed value: the right-hand side's
+      if (entry.offset[d] == -1) lower = -entry.weight / row.volume;
+      if (entry.offset[d] == 1) upper = -entry.weight / row.volume;
     }
     t.lower.push_back(lower);
+    t.diagonal.push_back(-row.centre_along[d] / row.volume);
     t.upper.push_back(upper);
   }
   return t;
 }
 
-int DirectPoisson::line_direction(const StaggeredGrid& grid, int max_dense_modes) {
+int DirectSolver::line_direction(const StaggeredGrid& grid, int component, int max_dense_modes) {
   int best = -1;
-  for (int q = 0; q < 3; ++q) {
-    if (grid.periodic(q)) continue;  // the lines' systems are plain tridiagonal
-    if (best < 0 || dense_modes(grid, q) < dense_modes(grid, best) ||
-        (dense_modes(grid, q) == dense_modes(grid, best) && grid.cells(q) > grid.cells(best)))
-      best = q;
+  if (component < 3 && !grid.periodic(component)) {
+    best = component;  // its boundary faces must be rows of the lines
+  } else {
+    for (int q = 0; q < 3; ++q) {
+      if (grid.periodic(q)) continue;  // the lines' systems are plain tridiagonal
+      if (best < 0 || dense_modes(grid, q) < dense_modes(grid, best) ||
+          (dense_modes(grid, q) == dense_modes(grid, best) && grid.cells(q) > grid.cells(best)))
+        best = q;
+    }
   }
   if (best >= 0 && max_dense_modes >= 0 && dense_modes(grid, best) > max_dense_modes) return -1;
   return best;
 }
 
-DirectPoisson::DirectPoisson(const StaggeredGrid& grid) : grid_(grid) {
-  q_ = line_direction(grid);
-  if (q_ < 0) throw Error("the direct pressure solver needs a direction that is not periodic");
+bool DirectSolver::prescribed(int j) const {
+  return component_ < 3 && q_ == component_ && grid_.boundary_face(component_, j);
+}
+
+DirectSolver::DirectSolver(const StaggeredGrid& grid, int component, double shift, double scale)
+    : grid_(grid), component_(component), shift_(shift), scale_(scale) {
+  if (shift < 0 || scale <= 0 || (shift == 0 && component != pressure))
+    throw Error("the direct solver: expected shift >= 0 and scale > 0 (shift 0: the pressure)");
+  q_ = line_direction(grid, component);
+  if (q_ < 0) throw Error("the direct solver needs a direction that is not periodic");
   const int p1 = q_ == 0 ? 1 : 0, p2 = q_ == 2 ? 1 : 2;
   nq_ = grid.cells(q_);
   const int n1 = grid.cells(p1), n2 = grid.cells(p2);
   for (int d = 0; d < 3; ++d)
     for (int i = 0; i < grid.cells(d); ++i)
-      widths_[d].push_back(grid.control_width(pressure, d, i));
+      widths_[d].push_back(grid.control_width(component, d, i));
   int rank, size;
   MPI_Comm_rank(grid.comm(), &rank);
   MPI_Comm_size(grid.comm(), &size);
@@ -151,7 +167,7 @@ DirectPoisson::DirectPoisson(const StaggeredGrid& grid) : grid_(grid) {
   PETSC_CHECK(ISDestroy(&is_from));
   PETSC_CHECK(ISDestroy(&is_to));
 
-  for (int d = 0; d < 3; ++d) tables_[d] = per_volume_operator(grid, d);
+  for (int d = 0; d < 3; ++d) tables_[d] = per_volume_operator(d);
   const int planes = q_range_[1] - q_range_[0];
   build_modes(m1_, p1, true, planes);
   build_modes(m2_, p2, false, planes);
@@ -160,17 +176,18 @@ DirectPoisson::DirectPoisson(const StaggeredGrid& grid) : grid_(grid) {
 
 // The modes of the operator along `direction`. FFTW_ESTIMATE plans: the same algorithm on every
 // run, hence the same rounding (restarts are bit for bit).
-void DirectPoisson::build_modes(Modes& m, int direction, bool fastest, int planes) {
+void DirectSolver::build_modes(Modes& m, int direction, bool fastest, int planes) {
   m.direction = direction;
   m.n = grid_.cells(direction);
   m.fft = periodic_and_uniform(grid_, direction);
   const int n1 = grid_.cells(q_ == 0 ? 1 : 0), n2 = grid_.cells(q_ == 2 ? 1 : 2);
   if (m.fft) {
     const double h = grid_.axis(direction).width(0);
+    const Tridiagonal& t = tables_[direction];
     for (int i = 0; i < m.n; ++i)  // the eigenvalues below are those of this operator
-      if (!close(tables_[direction].lower[i] * h * h, 1) ||
-          !close(tables_[direction].upper[i] * h * h, 1))
-        throw Error("the direct pressure solver: the Laplacian along periodic direction " +
+      if (!close(t.lower[i] * h * h, -1) || !close(t.upper[i] * h * h, -1) ||
+          !close(t.diagonal[i] * h * h, 2))
+        throw Error("the direct solver: the Laplacian along periodic direction " +
                     std::to_string(direction) + " is not the uniform second difference");
     m.eigenvalues = periodic_eigenvalues(m.n, h);
     m.scale = 1.0 / m.n;
@@ -190,69 +207,86 @@ void DirectPoisson::build_modes(Modes& m, int direction, bool fastest, int plane
     if (!m.plan_forward || !m.plan_backward) throw Error("FFTW could not plan the transforms");
     return;
   }
-  // -A per unit volume along the direction (A the Laplacian's tridiagonal part), with its wrap
-  // when periodic; W A is symmetric (W the widths), so W^1/2 A W^-1/2 has an orthonormal basis.
+  // T, -L per unit volume along the direction, with its wrap when periodic. A diagonal
+  // similarity S T S^-1 makes it symmetric: S = W^1/2 (W the widths) where the fluxes are
+  // symmetric; a wall's one-sided closure (flow/laplacian.hpp) is not, and the chain
+  // s_i+1 / s_i = (T_i,i+1 / T_i+1,i)^1/2 is the similarity of any tridiagonal T whose
+  // neighbouring weights have one sign.
   const Tridiagonal& t = tables_[direction];
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m.n, m.n);
   for (int i = 0; i < m.n; ++i) {
-    a(i, (i - 1 + m.n) % m.n) -= t.lower[i];
-    a(i, (i + 1) % m.n) -= t.upper[i];
-    a(i, i) += t.lower[i] + t.upper[i];
+    a(i, (i - 1 + m.n) % m.n) += t.lower[i];
+    a(i, (i + 1) % m.n) += t.upper[i];
+    a(i, i) += t.diagonal[i];
   }
-  const Eigen::ArrayXd root =
-      Eigen::Map<const Eigen::ArrayXd>(widths_[direction].data(), m.n).sqrt();
-  Eigen::MatrixXd symmetric = root.matrix().asDiagonal() * a * root.inverse().matrix().asDiagonal();
+  Eigen::ArrayXd similarity(m.n);
+  if (grid_.periodic(direction)) {
+    similarity = Eigen::Map<const Eigen::ArrayXd>(widths_[direction].data(), m.n).sqrt();
+  } else {
+    similarity[0] = 1;
+    for (int i = 0; i + 1 < m.n; ++i) {
+      if (!(t.upper[i] < 0 && t.lower[i + 1] < 0))
+        throw Error("the direct solver: the operator along direction " + std::to_string(direction) +
+                    " does not couple neighbours");
+      similarity[i + 1] = similarity[i] * std::sqrt(t.upper[i] / t.lower[i + 1]);
+    }
+  }
+  Eigen::MatrixXd symmetric =
+      similarity.matrix().asDiagonal() * a * similarity.inverse().matrix().asDiagonal();
   if ((symmetric - symmetric.transpose()).cwiseAbs().maxCoeff() >
       1e-10 * symmetric.cwiseAbs().maxCoeff())
-    throw Error("the direct pressure solver: the Laplacian along direction " +
-                std::to_string(direction) + " is not symmetric under the cell widths");
+    throw Error("the direct solver: the Laplacian along direction " + std::to_string(direction) +
+                " is not symmetric under a diagonal similarity");
   symmetric = 0.5 * (symmetric + symmetric.transpose());
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(symmetric);
   if (eigen.info() != Eigen::Success)
-    throw Error("the direct pressure solver: no eigenbasis along direction " +
-                std::to_string(direction));
+    throw Error("the direct solver: no eigenbasis along direction " + std::to_string(direction));
   Eigen::MatrixXd basis = eigen.eigenvectors();
   m.eigenvalues.assign(eigen.eigenvalues().data(), eigen.eigenvalues().data() + m.n);
-  // No side fixes the pressure: the constants are the first mode, exactly (the mean's line is
-  // then singular, as with the FFTs' zero frequency).
-  if (std::abs(m.eigenvalues[0]) > 1e-9 * std::max(1.0, std::abs(m.eigenvalues.back())))
-    throw Error("the direct pressure solver: the operator along direction " +
-                std::to_string(direction) + " has no constant mode");
-  m.eigenvalues[0] = 0;
-  basis.col(0) = root.matrix() / root.matrix().norm();
-  m.forward = basis.transpose() * root.matrix().asDiagonal();  // Q^T W^1/2
-  m.backward = root.inverse().matrix().asDiagonal() * basis;   // W^-1/2 Q
+  if (shift_ == 0) {
+    // No side fixes the pressure: the constants are the first mode, exactly (the mean's line is
+    // then singular, as with the FFTs' zero frequency).
+    if (std::abs(m.eigenvalues[0]) > 1e-9 * std::max(1.0, std::abs(m.eigenvalues.back())))
+      throw Error("the direct solver: the pressure operator along direction " +
+                  std::to_string(direction) + " has no constant mode");
+    m.eigenvalues[0] = 0;
+    basis.col(0) = similarity.matrix() / similarity.matrix().norm();
+  }
+  m.forward = basis.transpose() * similarity.matrix().asDiagonal();  // Q^T S
+  m.backward = similarity.inverse().matrix().asDiagonal() * basis;   // S^-1 Q
 }
 
-// Every owned row of the pressure Laplacian, per unit volume, must be the sum of the three
-// directions' tables: what the solver diagonalises is then the assembled matrix.
-void DirectPoisson::check_separable() const {
+// Every owned row of the Laplacian, per unit volume, must be the sum of the three directions'
+// tables (a boundary face's row is its volume alone): what the solver diagonalises is then the
+// assembled matrix.
+void DirectSolver::check_separable() const {
   for_owned(grid_, [&](const std::array<int, 3>& n) {
-    const StencilRow row = laplacian_row(grid_, pressure, n);
-    double volume = 1, neighbours = 0, centre = 0;
+    const StencilRow row = laplacian_row(grid_, component_, n);
+    double volume = 1;
     for (int d = 0; d < 3; ++d) volume *= widths_[d][n[d]];
     bool separable = close(row.volume, volume);
-    for (int e = 0; e < row.size; ++e) {
-      const StencilEntry& entry = row.entries[e];
-      const double w = entry.weight / row.volume;
-      int d = -1;
-      for (int k = 0; k < 3; ++k)
-        if (entry.offset[k] != 0) d = k;
-      if (d < 0) {
-        centre += w;
-        continue;
+    if (!(component_ < 3 && grid_.boundary_face(component_, n[component_]))) {
+      std::array<double, 3> lower{}, upper{};
+      for (int e = 0; e < row.size; ++e) {
+        const StencilEntry& entry = row.entries[e];
+        for (int d = 0; d < 3; ++d)
+          if (!entry.known && entry.offset[d] != 0)
+            (entry.offset[d] < 0 ? lower : upper)[d] = -entry.weight / row.volume;
       }
-      neighbours += w;
-      const Tridiagonal& t = tables_[d];
-      separable &= close(w, entry.offset[d] == -1 ? t.lower[n[d]] : t.upper[n[d]]);
+      for (int d = 0; d < 3; ++d) {
+        const Tridiagonal& t = tables_[d];
+        separable &= close(lower[d], t.lower[n[d]]) && close(upper[d], t.upper[n[d]]) &&
+                     close(-row.centre_along[d] / row.volume, t.diagonal[n[d]]);
+      }
     }
-    if (!separable || !close(centre, -neighbours))
-      throw Error("the direct pressure solver: the Laplacian row of cell (" + std::to_string(n[0]) +
-                  ", " + std::to_string(n[1]) + ", " + std::to_string(n[2]) + ") is not separable");
+    if (!separable)
+      throw Error("the direct solver: the Laplacian row of unknown (" + std::to_string(n[0]) +
+                  ", " + std::to_string(n[1]) + ", " + std::to_string(n[2]) + ") of component " +
+                  std::to_string(component_) + " is not separable");
   });
 }
 
-DirectPoisson::~DirectPoisson() {
+DirectSolver::~DirectSolver() {
   for (Modes* m : {&m1_, &m2_}) {
     if (m->plan_forward) fftw_destroy_plan(static_cast<fftw_plan>(m->plan_forward));
     if (m->plan_backward) fftw_destroy_plan(static_cast<fftw_plan>(m->plan_backward));
@@ -262,7 +296,7 @@ DirectPoisson::~DirectPoisson() {
 }
 
 // The local planes (q, p2, p1; p1 fastest) to their modal coefficients and back.
-void DirectPoisson::transform(double* data, bool forward) {
+void DirectSolver::transform(double* data, bool forward) {
   const int planes = q_range_[1] - q_range_[0];
   if (planes == 0) return;
   const int n1 = m1_.n, n2 = m2_.n;
@@ -290,7 +324,7 @@ void DirectPoisson::transform(double* data, bool forward) {
   }
 }
 
-void DirectPoisson::solve(Vec b, Vec phi) {
+void DirectSolver::solve(Vec b, Vec x) {
   const int p1 = m1_.direction, p2 = m2_.direction, n1 = m1_.n, n2 = m2_.n;
   PETSC_CHECK(VecScatterBegin(grid_to_planes_, b, planes_, INSERT_VALUES, SCATTER_FORWARD));
   PETSC_CHECK(VecScatterEnd(grid_to_planes_, b, planes_, INSERT_VALUES, SCATTER_FORWARD));
@@ -310,22 +344,28 @@ void DirectPoisson::solve(Vec b, Vec phi) {
     PetscScalar* data;
     PETSC_CHECK(VecGetArray(lines_, &data));
     std::vector<double> c(nq_), d(nq_);  // the Thomas algorithm's modified coefficients
-    const std::vector<double>&lower = tables_[q_].lower, &upper = tables_[q_].upper;
+    const Tridiagonal& t = tables_[q_];
     for (int b2 = p2_range_[0]; b2 < p2_range_[1]; ++b2)
       for (int a = 0; a < n1; ++a) {
         double* f = data + (std::size_t(b2 - p2_range_[0]) * n1 + a) * nq_;
         const double lambda = m1_.eigenvalues[a] + m2_.eigenvalues[b2];
-        // -lower phi_j-1 + (lower + upper + lambda) phi_j - upper phi_j+1 = f_j; for the mean
-        // mode (lambda = 0, singular) phi_0 = 0 instead of the first row, which holds anyway
-        // as the right-hand side sums to zero.
-        const bool singular = a == 0 && b2 == 0;
-        double diagonal = singular ? 1 : lower[0] + upper[0] + lambda;
-        c[0] = singular ? 0 : -upper[0] / diagonal;
-        d[0] = singular ? 0 : f[0] / diagonal;
+        // Row j: sub x_j-1 + diagonal x_j + super x_j+1 = f_j. A prescribed face's row is its
+        // shift alone. The pressure's mean mode (lambda = 0, singular) takes x_0 = 0 instead of
+        // its first row, which holds anyway as the right-hand side sums to zero.
+        auto row = [&](int j) -> std::array<double, 3> {
+          if (prescribed(j)) return {0, shift_, 0};
+          return {scale_ * t.lower[j], shift_ + scale_ * (lambda + t.diagonal[j]),
+                  scale_ * t.upper[j]};
+        };
+        const bool singular = shift_ == 0 && a == 0 && b2 == 0;
+        const auto first = row(0);
+        c[0] = singular ? 0 : first[2] / first[1];
+        d[0] = singular ? 0 : f[0] / first[1];
         for (int j = 1; j < nq_; ++j) {
-          diagonal = lower[j] + upper[j] + lambda + lower[j] * c[j - 1];
-          c[j] = -upper[j] / diagonal;
-          d[j] = (f[j] + lower[j] * d[j - 1]) / diagonal;
+          const auto r = row(j);
+          const double pivot = r[1] - r[0] * c[j - 1];
+          c[j] = r[2] / pivot;
+          d[j] = (f[j] - r[0] * d[j - 1]) / pivot;
         }
         f[nq_ - 1] = d[nq_ - 1];
         for (int j = nq_ - 2; j >= 0; --j) f[j] = d[j] - c[j] * f[j + 1];
@@ -345,11 +385,13 @@ void DirectPoisson::solve(Vec b, Vec phi) {
       for (PetscInt k = 0; k < local; ++k) data[k] *= scale;
     PETSC_CHECK(VecRestoreArray(planes_, &data));
   }
-  PETSC_CHECK(VecScatterBegin(grid_to_planes_, planes_, phi, INSERT_VALUES, SCATTER_REVERSE));
-  PETSC_CHECK(VecScatterEnd(grid_to_planes_, planes_, phi, INSERT_VALUES, SCATTER_REVERSE));
-  PetscScalar sum;
-  PETSC_CHECK(VecSum(phi, &sum));
-  PETSC_CHECK(VecShift(phi, -sum / (double(nq_) * n1 * n2)));
+  PETSC_CHECK(VecScatterBegin(grid_to_planes_, planes_, x, INSERT_VALUES, SCATTER_REVERSE));
+  PETSC_CHECK(VecScatterEnd(grid_to_planes_, planes_, x, INSERT_VALUES, SCATTER_REVERSE));
+  if (shift_ == 0) {  // the pressure: zero mean
+    PetscScalar sum;
+    PETSC_CHECK(VecSum(x, &sum));
+    PETSC_CHECK(VecShift(x, -sum / (double(nq_) * n1 * n2)));
+  }
 }
 
 }  // namespace shapeflow::flow

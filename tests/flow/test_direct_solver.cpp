@@ -1,16 +1,18 @@
-// The direct pressure solver against the Krylov one on the same flows: a channel (periodic x and
-// z, walls in y, stretched towards the walls: FFTs along x and z), a duct (periodic x, walls in y
-// and z, z stretched: an FFT and an eigenvector basis) and the sphere's box of the DNS (inflow,
-// convective outflow and slip sides, stretched in every direction: two eigenvector bases). The
-// same flow to the Krylov solver's tolerance, and its own residual at rounding. Built into the
-// serial and the 2-rank flow tests.
+// The direct solvers (pressure, and the Crank-Nicolson velocity solves) against the Krylov ones
+// on the same flows: a channel (periodic x and z, walls in y, stretched towards the walls: FFTs
+// along x and z), a duct (periodic x, walls in y and z, z stretched: an FFT and an eigenvector
+// basis) and the sphere's box of the DNS (inflow, convective outflow and slip sides, stretched in
+// every direction: two eigenvector bases). The same flow to the Krylov solvers' tolerance, and
+// the direct solves' residuals at rounding. The walls' one-sided closure makes the velocity's
+// operator along them unsymmetric: the duct's dense basis across its walls covers it. Built into
+// the serial and the 2-rank flow tests.
 #include <gtest/gtest.h>
 #include <petscsys.h>
 
 #include <cmath>
 
+#include "flow/direct_solver.hpp"
 #include "flow/navier_stokes.hpp"
-#include "flow/poisson_direct.hpp"
 #include "tests/flow/flow_fixtures.hpp"
 
 namespace shapeflow::flow {
@@ -18,7 +20,8 @@ namespace {
 
 struct Run {
   std::array<std::vector<double>, 3> velocity;  // gathered on every rank
-  double residual = 0, rhs_scale = 0;
+  double residual = 0, velocity_residual = 0;
+  int velocity_iterations = 0;
 };
 
 StaggeredGrid channel_grid() {
@@ -56,11 +59,15 @@ StaggeredGrid sphere_box_grid() {
 }
 
 // rtol: CG's relative tolerance (near 1e-11 BoomerAMG's Chebyshev smoothing on the stretched
-// DNS box can turn the preconditioner indefinite; 1e-10 is safe there).
-Run run(const StaggeredGrid& grid, const char* solver, const char* rtol = "1e-11") {
+// DNS box can turn the preconditioner indefinite; 1e-10 is safe there). The viscosity makes the
+// viscous number 0.6 to 2.5 on these grids: the velocity solves are far from the identity.
+Run run(const StaggeredGrid& grid, const char* solver, const char* rtol = "1e-11",
+        const char* velocity_solver = "krylov") {
   PetscOptionsSetValue(nullptr, "-poisson_solver", solver);
   PetscOptionsSetValue(nullptr, "-poisson_ksp_rtol", rtol);
-  NavierStokes flow(grid, {.viscosity = 0.01, .time_step = 0.02, .body_force = Vec3(1, 0, 0)});
+  PetscOptionsSetValue(nullptr, "-velocity_solver", velocity_solver);
+  PetscOptionsSetValue(nullptr, "-velocity_ksp_rtol", "1e-13");
+  NavierStokes flow(grid, {.viscosity = 0.5, .time_step = 0.02, .body_force = Vec3(1, 0, 0)});
   flow.set_velocity([](const Vec3& x) {
     return Vec3(1 + 0.2 * std::sin(x.z()) * std::cos(2 * x.x()),
                 0.1 * std::sin(x.x()) * std::sin(x.y()), 0.1 * std::cos(x.x() + x.z()));
@@ -68,6 +75,10 @@ Run run(const StaggeredGrid& grid, const char* solver, const char* rtol = "1e-11
   for (int s = 0; s < 5; ++s) flow.step();
   Run r;
   r.residual = flow.poisson_report().residual;
+  for (const SolveReport& report : flow.velocity_reports()) {
+    r.velocity_residual = std::max(r.velocity_residual, report.residual);
+    r.velocity_iterations += report.iterations;
+  }
   for (int c = 0; c < 3; ++c) {
     Vec all;
     VecScatter to_all;
@@ -85,6 +96,8 @@ Run run(const StaggeredGrid& grid, const char* solver, const char* rtol = "1e-11
   }
   PetscOptionsClearValue(nullptr, "-poisson_solver");
   PetscOptionsClearValue(nullptr, "-poisson_ksp_rtol");
+  PetscOptionsClearValue(nullptr, "-velocity_solver");
+  PetscOptionsClearValue(nullptr, "-velocity_ksp_rtol");
   return r;
 }
 
@@ -105,39 +118,56 @@ void expect_agreement(const StaggeredGrid& grid, const char* name, const char* r
               name, largest, direct.residual);
   EXPECT_LT(largest, 1e-9);
   EXPECT_LT(direct.residual, 1e-11);
+  // The velocity solves direct too (GMRES at 1e-13 against them): the same bound.
+  const Run both = run(grid, "direct", "1e-11", "direct");
+  const double velocity_largest = largest_difference(both, direct);
+  std::printf(
+      "%s: direct velocity solves against GMRES: largest velocity difference %.2e; "
+      "residual %.2e (GMRES: %d iterations over the last step's components)\n",
+      name, velocity_largest, both.velocity_residual, direct.velocity_iterations);
+  EXPECT_GT(direct.velocity_iterations, 3);  // the solves were not trivial
+  EXPECT_EQ(both.velocity_iterations, 0);
+  EXPECT_LT(velocity_largest, 1e-9);
+  EXPECT_LT(both.velocity_residual, 1e-11);
 }
 
-TEST(DirectPoisson, AgreesWithTheKrylovSolverOnAStretchedChannel) {
+TEST(DirectSolver, AgreesWithTheKrylovSolverOnAStretchedChannel) {
   const StaggeredGrid grid = channel_grid();
-  EXPECT_EQ(DirectPoisson::line_direction(grid), 1);
+  EXPECT_EQ(DirectSolver::line_direction(grid, pressure), 1);
   expect_agreement(grid, "channel (FFT, FFT)");
 }
 
-TEST(DirectPoisson, AgreesWithTheKrylovSolverInAStretchedDuct) {
+TEST(DirectSolver, AgreesWithTheKrylovSolverInAStretchedDuct) {
   const StaggeredGrid grid = duct_grid();
   EXPECT_LT(grid.cells(1), grid.cells(2));
-  EXPECT_EQ(DirectPoisson::line_direction(grid), 2);  // the longer: a dense transform along y
+  EXPECT_EQ(DirectSolver::line_direction(grid, pressure),
+            2);  // the longer: a dense transform along y
   expect_agreement(grid, "duct (FFT, eigenvectors)");
 }
 
-TEST(DirectPoisson, AgreesWithTheKrylovSolverInTheStretchedBoxOfTheDns) {
+TEST(DirectSolver, AgreesWithTheKrylovSolverInTheStretchedBoxOfTheDns) {
   const StaggeredGrid grid = sphere_box_grid();
-  EXPECT_EQ(DirectPoisson::line_direction(grid), 0);  // the most cells
+  EXPECT_EQ(DirectSolver::line_direction(grid, pressure), 0);  // the most cells
   expect_agreement(grid, "DNS box (eigenvectors, eigenvectors)", "1e-10");
   // "auto" takes the direct solver here: the same flow as asking for it.
   EXPECT_EQ(largest_difference(run(grid, "auto"), run(grid, "direct")), 0.0);
 }
 
-TEST(DirectPoisson, AppliesWhereADirectionIsNotPeriodic) {
+TEST(DirectSolver, AppliesWhereADirectionIsNotPeriodic) {
   const StaggeredGrid box = test::periodic_box(PETSC_COMM_WORLD, 8);  // three periodic
-  EXPECT_EQ(DirectPoisson::line_direction(box), -1);
+  EXPECT_EQ(DirectSolver::line_direction(box, pressure), -1);
   const StaggeredGrid channel = test::channel(PETSC_COMM_WORLD, 8, 1.0);
-  EXPECT_EQ(DirectPoisson::line_direction(channel), 1);
+  EXPECT_EQ(DirectSolver::line_direction(channel, pressure), 1);
   // Past the limit on the dense transforms' sizes the automatic choice keeps multigrid.
   const StaggeredGrid dns = sphere_box_grid();
   const int dense = dns.cells(1) + dns.cells(2);
-  EXPECT_EQ(DirectPoisson::line_direction(dns, dense), 0);
-  EXPECT_EQ(DirectPoisson::line_direction(dns, dense - 1), -1);
+  EXPECT_EQ(DirectSolver::line_direction(dns, pressure, dense), 0);
+  EXPECT_EQ(DirectSolver::line_direction(dns, pressure, dense - 1), -1);
+  // A velocity component across a side takes its lines along itself (its boundary faces are
+  // rows of the lines); one along a periodic direction, the pressure's choice.
+  EXPECT_EQ(DirectSolver::line_direction(dns, 1), 1);
+  EXPECT_EQ(DirectSolver::line_direction(channel, 0), 1);
+  EXPECT_EQ(DirectSolver::line_direction(channel, 1), 1);
 }
 
 }  // namespace
