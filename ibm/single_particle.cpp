@@ -9,7 +9,7 @@
 namespace shapeflow::ibm {
 
 DomainSize domain_for(double reynolds) {
-  const double w = std::clamp(20.0 / std::sqrt(reynolds), 4.0, 20.0);
+  const double w = std::clamp(40.0 / std::sqrt(reynolds), 8.0, 20.0);
   return {w, 2 * w, w};
 }
 

@@ -14,9 +14,10 @@ namespace shapeflow::ibm {
 
 // The box, in particle diameters, for a Reynolds number: a disturbance decays as 1/r up to the
 // Oseen length d / Re and faster beyond it, so the lateral half-width W grows as Re falls,
-// W = clamp(20 / sqrt(Re), 4, 20) d; upstream W, downstream 2 W. Preliminary: doubling the box
-// lowers C_D by 1.9% at Re = 20 and 1.7% at Re = 100 (docs/validation.md): the floor of 4 d is
-// tight.
+// W = clamp(40 / sqrt(Re), 8, 20) d; upstream W, downstream 2 W. The blockage study of
+// docs/validation.md sets it: at Re = 100 boxes of 4, 8 and 16 d put C_D's excess over the
+// unbounded value at +2.1%, +0.44% and +0.09% (an error as (d/W)^2.3), and at Re = 20 the box of
+// 8.9 d carries some +0.5%: the blockage stays near 0.5%, a third of d/h = 32's 1.5%.
 struct DomainSize {
   double upstream = 0, downstream = 0, lateral = 0;  // in d_eq
 };
