@@ -168,6 +168,16 @@ DirectSolver::DirectSolver(const StaggeredGrid& grid, int component, double shif
   PETSC_CHECK(ISDestroy(&is_to));
 
   for (int d = 0; d < 3; ++d) tables_[d] = per_volume_operator(d);
+  // Row j of every line: lower x_j-1 + (diagonal + modes lambda) x_j + upper x_j+1 = f_j, lambda
+  // the pair of modes' eigenvalue; a prescribed boundary face's row is its shift alone.
+  const Tridiagonal& t = tables_[q_];
+  for (int j = 0; j < nq_; ++j) {
+    const bool fixed = prescribed(j);
+    line_rows_.lower.push_back(fixed ? 0 : scale_ * t.lower[j]);
+    line_rows_.diagonal.push_back(fixed ? shift_ : shift_ + scale_ * t.diagonal[j]);
+    line_rows_.modes.push_back(fixed ? 0 : scale_);
+    line_rows_.upper.push_back(fixed ? 0 : scale_ * t.upper[j]);
+  }
   const int planes = q_range_[1] - q_range_[0];
   build_modes(m1_, p1, true, planes);
   build_modes(m2_, p2, false, planes);
@@ -344,28 +354,21 @@ void DirectSolver::solve(Vec b, Vec x) {
     PetscScalar* data;
     PETSC_CHECK(VecGetArray(lines_, &data));
     std::vector<double> c(nq_), d(nq_);  // the Thomas algorithm's modified coefficients
-    const Tridiagonal& t = tables_[q_];
+    const LineRows& r = line_rows_;
     for (int b2 = p2_range_[0]; b2 < p2_range_[1]; ++b2)
       for (int a = 0; a < n1; ++a) {
         double* f = data + (std::size_t(b2 - p2_range_[0]) * n1 + a) * nq_;
         const double lambda = m1_.eigenvalues[a] + m2_.eigenvalues[b2];
-        // Row j: sub x_j-1 + diagonal x_j + super x_j+1 = f_j. A prescribed face's row is its
-        // shift alone. The pressure's mean mode (lambda = 0, singular) takes x_0 = 0 instead of
-        // its first row, which holds anyway as the right-hand side sums to zero.
-        auto row = [&](int j) -> std::array<double, 3> {
-          if (prescribed(j)) return {0, shift_, 0};
-          return {scale_ * t.lower[j], shift_ + scale_ * (lambda + t.diagonal[j]),
-                  scale_ * t.upper[j]};
-        };
+        // The pressure's mean mode (lambda = 0, singular) takes x_0 = 0 instead of its first
+        // row, which holds anyway as the right-hand side sums to zero.
         const bool singular = shift_ == 0 && a == 0 && b2 == 0;
-        const auto first = row(0);
-        c[0] = singular ? 0 : first[2] / first[1];
-        d[0] = singular ? 0 : f[0] / first[1];
+        const double first = r.diagonal[0] + r.modes[0] * lambda;
+        c[0] = singular ? 0 : r.upper[0] / first;
+        d[0] = singular ? 0 : f[0] / first;
         for (int j = 1; j < nq_; ++j) {
-          const auto r = row(j);
-          const double pivot = r[1] - r[0] * c[j - 1];
-          c[j] = r[2] / pivot;
-          d[j] = (f[j] - r[0] * d[j - 1]) / pivot;
+          const double pivot = r.diagonal[j] + r.modes[j] * lambda - r.lower[j] * c[j - 1];
+          c[j] = r.upper[j] / pivot;
+          d[j] = (f[j] - r.lower[j] * d[j - 1]) / pivot;
         }
         f[nq_ - 1] = d[nq_ - 1];
         for (int j = nq_ - 2; j >= 0; --j) f[j] = d[j] - c[j] * f[j + 1];

@@ -81,7 +81,10 @@ class DirectSolver {
   std::array<int, 2> q_range_{}, p2_range_{};  // this rank's slab in each layout
   PetscVecHandle planes_, lines_;              // the two layouts
   VecScatter grid_to_planes_ = nullptr, planes_to_lines_ = nullptr;
-  std::array<Tridiagonal, 3> tables_;          // the operator per unit volume, per direction
+  std::array<Tridiagonal, 3> tables_;  // the operator per unit volume, per direction
+  struct LineRows {
+    std::vector<double> lower, diagonal, modes, upper;  // per index along the lines
+  } line_rows_;
   std::array<std::vector<double>, 3> widths_;  // control widths per direction (volume = product)
   std::vector<double> buffer_;                 // for the dense products
 };
