@@ -368,6 +368,11 @@ void NavierStokes::step() {
   forcing_before_ = forcing;
 }
 
+std::unique_ptr<LocalField> NavierStokes::model_b_voidage() const {
+  if (!volume_averaged_ || model_ != VolumeAveragedModel::b) return nullptr;
+  return std::make_unique<LocalField>(grid_.dm(), voidage_);
+}
+
 // rhs = (V/dt) u^n - (3/2 N^n - 1/2 N^(n-1)) + nu/2 (L u^n + b) + nu/2 b - V grad p^n + V f,
 // with (nu/2) L u^n = (V/dt) u^n - M u^n from the assembled matrix M = V/dt - nu/2 L.
 void NavierStokes::predict() {
@@ -379,9 +384,7 @@ void NavierStokes::predict() {
   for (int c = 0; c < 3; ++c) fill_boundary_ghosts(c, *u[c]);
   const VelocityView view{&u0, &u1, &u2};
   LocalField p(grid_.dm(), pressure_);
-  std::unique_ptr<LocalField> eps;  // model B divides the pressure gradient by the face's eps
-  if (volume_averaged_ && model_ == VolumeAveragedModel::b)
-    eps = std::make_unique<LocalField>(grid_.dm(), voidage_);
+  const std::unique_ptr<LocalField> eps = model_b_voidage();
   const bool explicit_viscous = settings_.viscous == FlowSettings::Viscous::explicit_ab2;
   // LES: the eddy viscosity of u^n, with zero beyond the non-periodic sides (the walls').
   std::unique_ptr<LocalField> nu_t;
@@ -516,9 +519,7 @@ void NavierStokes::project() {
   timings_.poisson_iterations += poisson_.iterations;
   {
     LocalField phi(grid_.dm(), phi_);
-    std::unique_ptr<LocalField> eps;
-    if (volume_averaged_ && model_ == VolumeAveragedModel::b)
-      eps = std::make_unique<LocalField>(grid_.dm(), voidage_);
+    const std::unique_ptr<LocalField> eps = model_b_voidage();
     for (int c = 0; c < 3; ++c) {
       OwnedField u(grid_.dm(), velocity_[c]);
       for_owned(grid_, [&](const std::array<int, 3>& n) {

@@ -203,6 +203,8 @@ class NavierStokes {
   // The factor of the pressure gradient on the c-face at n: 1, or 1 / eps on the face in model B.
   double pressure_gradient_factor(int c, const std::array<int, 3>& n,
                                   const class LocalField* voidage) const;
+  // Model B's ghosted eps, which divides the pressure gradient; nullptr in model A and without one.
+  std::unique_ptr<class LocalField> model_b_voidage() const;
 
   const StaggeredGrid& grid_;
   FlowSettings settings_;
