@@ -103,11 +103,14 @@ struct IbmOptions {
   std::string initial_flow;
 };
 
-// The flow's state, the coefficient samples of the averaging windows, and the case.
+// The flow's state, the coefficient samples of the averaging windows, the case, and the wall
+// time the run has taken up to here (over all its restarts: what the point cost).
 void write_ibm_checkpoint(const std::filesystem::path& path, const ibm::DirectForcing& solver,
-                          const std::deque<Sample>& samples, const std::string& case_text) {
+                          const std::deque<Sample>& samples, const std::string& case_text,
+                          double wall_time) {
   Hdf5Writer h5(path, PETSC_COMM_WORLD);
   h5.attribute("case", case_text);
+  h5.attribute("wall_time", wall_time);
   solver.write_state(h5);
   std::vector<double> rows;
   if (Runtime::rank() == 0)
@@ -147,10 +150,17 @@ int run_ibm(const IbmOptions& ibm_options) {
   const flow::StaggeredGrid& grid = *p.grid;
 
   std::deque<Sample> samples;
+  double wall_before = 0;  // the wall time of the runs before the restart
+  const auto wall_time = [&] {
+    return wall_before +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   if (!ibm_options.restart.empty()) {
     if (!std::filesystem::exists(ibm_options.restart))
       throw InputError("--restart " + ibm_options.restart + ": no such file");
     samples = read_ibm_checkpoint(ibm_options.restart, solver, c.resolved_toml());
+    // A checkpoint from before this attribute: the wall time counts from the restart.
+    wall_before = read_hdf5_attribute_or(ibm_options.restart, "wall_time", 0);
     spdlog::info("restarted from {} at t = {:.6g} (step {})", ibm_options.restart, solver.time(),
                  solver.step_count());
   } else if (!ibm_options.initial_flow.empty()) {
@@ -245,7 +255,7 @@ int run_ibm(const IbmOptions& ibm_options) {
     if (fields_every && solver.step_count() % fields_every == 0) write_fields();
     const bool checkpoint_due = checkpoint_every && solver.step_count() % checkpoint_every == 0;
     if (wall_checkpoint.due() || checkpoint_due)
-      write_ibm_checkpoint(dir / "checkpoint.h5", solver, samples, case_text);
+      write_ibm_checkpoint(dir / "checkpoint.h5", solver, samples, case_text, wall_time());
     progress.update(solver.step_count() - first_step, t);
   }
   progress.finish();
@@ -257,16 +267,16 @@ int run_ibm(const IbmOptions& ibm_options) {
         solver.steps_at_pass_limit(), solver.step_count() - first_step, solver.last_pass_change(),
         solver.passes_per_step());
   if (fields_step != solver.step_count()) write_fields();  // the final field, unless just written
-  write_ibm_checkpoint(dir / "checkpoint.h5", solver, samples, case_text);
+  write_ibm_checkpoint(dir / "checkpoint.h5", solver, samples, case_text, wall_time());
   if (csv.is_open()) {
     csv.close();
     commit_partial(dir / "forces.csv");
   }
   if (!converged) last = window(samples, solver.time() - p.steady_window, solver.time());
 
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const auto& timings = solver.timings();
+  const double wall = wall_time();
+  const auto& timings = solver.timings();  // of this run's steps only
+  const long steps_run = std::max(1L, solver.step_count() - first_step);
   Json summary;
   summary["provenance"] = provenance("ibm", options.case_file);
   summary["mode"] = p.rotation ? "rotation" : "translation";
@@ -308,10 +318,9 @@ int run_ibm(const IbmOptions& ibm_options) {
   summary["forcing_passes_per_step"] = solver.passes_per_step();
   summary["steps_at_pass_limit"] = solver.steps_at_pass_limit();
   summary["wall_time"] = wall;
-  summary["seconds_per_cell_step"] =
-      timings.total() / (double(grid.cell_count()) * std::max(1L, solver.step_count()));
-  summary["poisson_iterations_per_step"] =
-      double(timings.poisson_iterations) / std::max(1L, solver.step_count());
+  summary["wall_time_since_restart"] = wall - wall_before;
+  summary["seconds_per_cell_step"] = timings.total() / (double(grid.cell_count()) * steps_run);
+  summary["poisson_iterations_per_step"] = double(timings.poisson_iterations) / steps_run;
   summary["restarted_from"] = ibm_options.restart;
   summary["initial_flow"] = ibm_options.initial_flow;
   Json files = Json::array({"forces.csv", "checkpoint.h5"});

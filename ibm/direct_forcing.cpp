@@ -178,6 +178,9 @@ void DirectForcing::write_state(Hdf5Writer& h5) const {
     h5.attribute("ibm_inside_momentum_" + std::to_string(k), inside_momentum_(k));
     h5.attribute("ibm_inside_angular_" + std::to_string(k), inside_angular_(k));
   }
+  h5.attribute("ibm_forcing_passes", double(passes_));
+  h5.attribute("ibm_forcing_steps", double(steps_));
+  h5.attribute("ibm_steps_at_pass_limit", double(steps_at_limit_));
 }
 
 void DirectForcing::read_state(const std::filesystem::path& file) {
@@ -187,6 +190,10 @@ void DirectForcing::read_state(const std::filesystem::path& file) {
     inside_momentum_(k) = read_hdf5_attribute(file, "ibm_inside_momentum_" + std::to_string(k));
     inside_angular_(k) = read_hdf5_attribute(file, "ibm_inside_angular_" + std::to_string(k));
   }
+  // Checkpoints from before the pass counters: the counts start again at the restart.
+  passes_ = std::lround(read_hdf5_attribute_or(file, "ibm_forcing_passes", 0));
+  steps_ = std::lround(read_hdf5_attribute_or(file, "ibm_forcing_steps", 0));
+  steps_at_limit_ = std::lround(read_hdf5_attribute_or(file, "ibm_steps_at_pass_limit", 0));
 }
 
 }  // namespace shapeflow::ibm

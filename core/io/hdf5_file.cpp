@@ -264,4 +264,16 @@ double read_hdf5_attribute(const std::filesystem::path& file, const std::string&
   });
 }
 
+double read_hdf5_attribute_or(const std::filesystem::path& file, const std::string& name,
+                              double absent) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw Error("could not open " + file.string());
+  const auto [object_name, attribute_name] = split_attribute_path(name);
+  const bool found =
+      (object_name == "/" || link_exists(f, object_name)) &&
+      H5Aexists_by_name(f, object_name.c_str(), attribute_name.c_str(), H5P_DEFAULT) > 0;
+  H5Fclose(f);
+  return found ? read_hdf5_attribute(file, name) : absent;
+}
+
 }  // namespace shapeflow

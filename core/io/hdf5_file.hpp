@@ -59,6 +59,9 @@ struct Hdf5Dataset {
 Hdf5Dataset read_hdf5_dataset(const std::filesystem::path& file, const std::string& name);
 std::string read_hdf5_string_attribute(const std::filesystem::path& file, const std::string& name);
 double read_hdf5_attribute(const std::filesystem::path& file, const std::string& name);
+// The same, or `absent` when the file has no such attribute (one that a later version added).
+double read_hdf5_attribute_or(const std::filesystem::path& file, const std::string& name,
+                              double absent);
 // Our versioned files carry root attributes `format` and `version`: throws InputError naming the
 // file when `format` is not `format_name` ("is not a <what>") or the version is not `version`.
 void require_hdf5_format(const std::filesystem::path& file, const std::string& format_name,

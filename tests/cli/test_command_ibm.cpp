@@ -116,6 +116,17 @@ TEST_F(IbmCommand, RestartContinuesBitForBit) {
   EXPECT_EQ(summary(whole)["CD"].get<double>(), summary(second)["CD"].get<double>());
   // The restarted run's forces.csv holds the first part's history too: the whole run's file.
   EXPECT_EQ(test::read_text(second / "forces.csv"), test::read_text(whole / "forces.csv"));
+  // The pass counts and the wall time are the whole run's too: the first part's are carried in
+  // the checkpoint (a campaign's cost and --status estimate read wall_time).
+  EXPECT_EQ(summary(second)["forcing_passes_per_step"].get<double>(),
+            summary(whole)["forcing_passes_per_step"].get<double>());
+  EXPECT_GT(summary(whole)["forcing_passes_per_step"].get<double>(), 3.0);  // the rule's passes
+  const double carried = read_hdf5_attribute(first / "checkpoint.h5", "wall_time");
+  EXPECT_GT(carried, 0.0);
+  EXPECT_LE(carried, summary(first)["wall_time"].get<double>());
+  EXPECT_NEAR(summary(second)["wall_time"].get<double>() -
+                  summary(second)["wall_time_since_restart"].get<double>(),
+              carried, 1e-9 * carried);
   // A checkpoint of another case is refused before any output.
   const auto other = dir / "other";
   r = test::run("ibm " + c + restart + " --set flow.reynolds=60 -o " + other.string());

@@ -46,6 +46,10 @@ TEST(Hdf5Writer, RowsFromEveryRankInRankOrder) {
         EXPECT_EQ(data.values[3 * row + 2], 10.0 * r + k);
       }
     EXPECT_EQ(read_hdf5_string_attribute(dir / "rows.h5", "code_version"), "test");
+    // An attribute a later version added: its value when present, the fallback when not.
+    EXPECT_EQ(read_hdf5_attribute_or(dir / "rows.h5", "time", -1), 1.5);
+    EXPECT_EQ(read_hdf5_attribute_or(dir / "rows.h5", "added_later", -1), -1);
+    EXPECT_EQ(read_hdf5_attribute_or(dir / "rows.h5", "/no_such_group/time", -1), -1);
   }
 }
 
