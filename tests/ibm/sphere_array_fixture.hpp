@@ -19,10 +19,11 @@ namespace shapeflow::ibm {
 namespace test {
 
 struct ArrayResult {
-  double drag = 0, superficial = 0, balance = 0;
+  double drag = 0, superficial = 0, balance = 0, passes_per_step = 0;
 };
 
-inline ArrayResult sphere_array(int per_diameter, double box, int steps) {
+inline ArrayResult sphere_array(int per_diameter, double box, int steps,
+                                const ForcingSettings& forcing = {}) {
   const double d = 1, h = d / per_diameter, nu = 1, G = 0.01;
   const flow::StaggeredGrid grid = periodic_cube(PETSC_COMM_WORLD, box, h);
   // Markers retracted by 0.3 h (Breugem 2012).
@@ -31,12 +32,13 @@ inline ArrayResult sphere_array(int per_diameter, double box, int steps) {
   // the steady state does not depend on the step, which only the approach to it limits.
   DirectForcing solver(grid,
                        {.viscosity = nu, .time_step = 8 * h * h / nu, .body_force = Vec3(G, 0, 0)},
-                       body, "roma3", {});
+                       body, "roma3", forcing);
   for (int s = 0; s < steps; ++s) solver.step();
   ArrayResult r;
   r.drag = solver.loads().force.x();
   r.superficial = solver.mean_velocity().x();
   r.balance = G * box * box * box;
+  r.passes_per_step = solver.passes_per_step();
   return r;
 }
 
