@@ -2,6 +2,7 @@
 // Writes forces.csv (time series of force, torque and coefficients) and summary.json with the
 // coefficients averaged over the final window, their spread, and whether the run converged.
 #include <fmt/format.h>
+#include <mpi.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -108,6 +109,8 @@ struct IbmOptions {
 void write_ibm_checkpoint(const std::filesystem::path& path, const ibm::DirectForcing& solver,
                           const std::deque<Sample>& samples, const std::string& case_text,
                           double wall_time) {
+  // Parallel HDF5 wants an attribute's value the same on every rank: rank 0's clock.
+  MPI_Bcast(&wall_time, 1, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
   Hdf5Writer h5(path, PETSC_COMM_WORLD);
   h5.attribute("case", case_text);
   h5.attribute("wall_time", wall_time);
