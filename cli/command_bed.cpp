@@ -7,12 +7,12 @@
 #include <mpi.h>
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "cli/command.hpp"
+#include "cli/run_clock.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/hdf5_file.hpp"
@@ -77,10 +77,11 @@ struct WindowSums {
 
 void write_bed_checkpoint(const std::filesystem::path& dir, const flow::NavierStokes& flow,
                           const coupling::BedStatistics& statistics, dem::DemSystem& dem,
-                          const std::string& case_text) {
+                          const std::string& case_text, double wall_time) {
   {
     Hdf5Writer h5(dir / "checkpoint.h5", PETSC_COMM_WORLD);
     h5.attribute("case", case_text);
+    h5.attribute("wall_time", wall_time);  // the run's so far, over its restarts
     flow.write_state(h5);
     statistics.write_state(h5);
     h5.close();
@@ -111,7 +112,7 @@ double bed_weight_per_area(const dem::DemSystem& dem, const coupling::BedSetup& 
 }
 
 int run_bed(const BedOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  RunClock clock;
   const CaseFile file = CaseFile::load(options.common.case_file, options.common.overrides);
   if (!coupling::has_particles(file))
     throw InputError(file.path().string() + ": a bed needs particles: add a [types.NAME] block");
@@ -154,6 +155,7 @@ int run_bed(const BedOptions& options) {
   const std::string case_text = c.resolved_toml();
   if (!options.restart.empty()) {
     read_bed_checkpoint(options.restart, flow, statistics, dem, case_text);
+    clock.continue_from(options.restart);
     coupler.update_void_fraction();  // of the restored particles, as at the checkpoint
     spdlog::info("restarted from {} at t = {:.6g} s (step {})", options.restart, flow.time(),
                  flow.step_count());
@@ -234,21 +236,20 @@ int run_bed(const BedOptions& options) {
     const bool checkpoint_due = checkpoint_every && n % checkpoint_every == 0;
     if (wall_checkpoint.due() || checkpoint_due) {
       if (history.is_open()) history.flush();
-      write_bed_checkpoint(dir, flow, statistics, dem, case_text);
+      write_bed_checkpoint(dir, flow, statistics, dem, case_text, clock.total());
     }
     progress.update(n - first, flow.time());
   }
   progress.finish();
   if (!fields_every || flow.step_count() % fields_every != 0) write_snapshots();
-  write_bed_checkpoint(dir, flow, statistics, dem, case_text);
+  write_bed_checkpoint(dir, flow, statistics, dem, case_text, clock.total());
   if (history.is_open()) {
     history.close();
     commit_partial(dir / "history.csv");
   }
   statistics.write(dir);
 
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = clock.since_restart();  // the rates are this run's
   const coupling::BedAverages averages = statistics.averages();
   // Each rank counts its own particles' evaluations.
   std::uint64_t range[2] = {coupler.range_counters().below, coupler.range_counters().above};
@@ -284,7 +285,8 @@ int run_bed(const BedOptions& options) {
                             {"mean_abs_cos_y", averages.mean_direction_cosine.y()},
                             {"mean_abs_cos_z", averages.mean_direction_cosine.z()},
                             {"elongated_per_sample", averages.oriented_per_sample}};
-  summary["wall_time"] = wall;
+  summary["wall_time"] = clock.before_restart() + wall;  // the whole run's, over its restarts
+  summary["wall_time_since_restart"] = wall;
   summary["simulated_seconds_per_wall_hour"] =
       (flow.step_count() - first) * dt / std::max(wall, 1e-9) * 3600;
   const coupling::CouplingTimings& t = coupler.timings();

@@ -7,12 +7,12 @@
 #include <mpi.h>
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <optional>
 
 #include "cli/command.hpp"
+#include "cli/run_clock.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/hdf5_file.hpp"
@@ -76,10 +76,11 @@ struct Checkpoint {
 };
 
 void write_channel_checkpoint(const std::filesystem::path& dir, const Checkpoint& c,
-                              const std::string& case_text) {
+                              const std::string& case_text, double wall_time) {
   {
     Hdf5Writer h5(dir / "checkpoint.h5", PETSC_COMM_WORLD);
     h5.attribute("case", case_text);
+    h5.attribute("wall_time", wall_time);  // the run's so far, over its restarts
     c.flow.write_state(h5);
     c.fluid.write_state(h5);
     if (c.particles) c.particles->write_state(h5);
@@ -136,7 +137,7 @@ void write_statistics_h5(const std::filesystem::path& path, const flow::ChannelP
 }
 
 int run_channel(const ChannelOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  RunClock clock;
   const CaseFile file = CaseFile::load(options.common.case_file, options.common.overrides);
   Schema schema;
   flow::declare_channel_keys(schema);
@@ -169,6 +170,7 @@ int run_channel(const ChannelOptions& options) {
   if (!options.restart.empty()) {
     read_channel_checkpoint(options.restart, flow, fluid_statistics, particle_stats, dem,
                             case_text);
+    clock.continue_from(options.restart);
     spdlog::info("restarted from {} at t = {:.6g} s (step {})", options.restart, flow.time(),
                  flow.step_count());
   } else if (!options.initial_flow.empty()) {
@@ -263,7 +265,7 @@ int run_channel(const ChannelOptions& options) {
     if (fields_every && n % fields_every == 0) write_snapshots();
     const bool checkpoint_due = checkpoint_every && n % checkpoint_every == 0;
     if (wall_checkpoint.due() || checkpoint_due) {
-      write_channel_checkpoint(dir, checkpoint, case_text);
+      write_channel_checkpoint(dir, checkpoint, case_text, clock.total());
       fluid_statistics.write_csv(dir / "profiles.csv", nu, u_tau);
     }
     progress.update(n - first, flow.time());
@@ -271,7 +273,7 @@ int run_channel(const ChannelOptions& options) {
   progress.finish();
   u_tau = wall_friction_velocity(flow);
   if (!fields_every || flow.step_count() % fields_every != 0) write_snapshots();
-  write_channel_checkpoint(dir, checkpoint, case_text);
+  write_channel_checkpoint(dir, checkpoint, case_text, clock.total());
   if (history.is_open()) {
     history.close();
     commit_partial(dir / "history.csv");
@@ -293,8 +295,7 @@ int run_channel(const ChannelOptions& options) {
                       particle_profile ? &*particle_profile : nullptr, nu, u_tau_mean,
                       fluid_statistics.samples());
 
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = clock.since_restart();  // the rates are this run's
   const double bulk = flow.mean_velocity().x();
   double centre = 0, peak_rms = 0, peak_y = 0;
   for (std::size_t j = 0; j < profile.y.size(); ++j) {
@@ -330,7 +331,8 @@ int run_channel(const ChannelOptions& options) {
   summary["statistics"] = {{"from", ch.statistics_start},
                            {"samples", fluid_statistics.samples()},
                            {"every_steps", ch.statistics_every}};
-  summary["wall_time"] = wall;
+  summary["wall_time"] = clock.before_restart() + wall;  // the whole run's, over its restarts
+  summary["wall_time_since_restart"] = wall;
   summary["cell_steps_per_second"] =
       double(grid.cell_count()) * double(flow.step_count() - first) / std::max(wall, 1e-9);
   const flow::StepTimings& t = flow.timings();

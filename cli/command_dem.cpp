@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "cli/command.hpp"
+#include "cli/run_clock.hpp"
 #include "core/error.hpp"
 #include "core/io/summary_json.hpp"
 #include "core/runtime/progress.hpp"
@@ -86,7 +87,7 @@ Json load_balance(const dem::DemSystem& s, double stepping) {
 }
 
 int run_dem(const DemOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  RunClock clock;
   const CaseFile file = CaseFile::load(options.common.case_file, options.common.overrides);
   Schema schema;
   dem::declare_dem_keys(schema, file);
@@ -98,7 +99,10 @@ int run_dem(const DemOptions& options) {
   if (options.common.output_dir.empty()) throw InputError("no output folder: pass -o DIR");
   dem::DemRun run = dem::build_dem(c, file);
   dem::DemSystem& system = *run.system;
-  if (!options.restart.empty()) dem::read_checkpoint(options.restart, system);
+  if (!options.restart.empty()) {
+    dem::read_checkpoint(options.restart, system);
+    clock.continue_from(options.restart);
+  }
 
   const auto dir = prepare_output_dir(options.common);
   const std::string case_text = c.resolved_toml();
@@ -156,18 +160,17 @@ int run_dem(const DemOptions& options) {
     if (output_every && n % output_every == 0) write_snapshot(dir, system, case_text, series);
     const bool checkpoint_due = checkpoint_every && n % checkpoint_every == 0;
     if (wall_checkpoint.due() || checkpoint_due)
-      dem::write_checkpoint(dir / "checkpoint.h5", system, case_text);
+      dem::write_checkpoint(dir / "checkpoint.h5", system, case_text, clock.total());
     progress.update(n - first, system.time());
   }
   progress.finish();
   if (!output_every || system.step_count() % output_every != 0)
     write_snapshot(dir, system, case_text, series);
-  dem::write_checkpoint(dir / "checkpoint.h5", system, case_text);
+  dem::write_checkpoint(dir / "checkpoint.h5", system, case_text, clock.total());
   energies.write(system);
   energies.close();
 
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = clock.total();
   const dem::Energies e = system.energies();
   Json summary;
   summary["provenance"] = provenance("dem", options.common.case_file);
@@ -185,8 +188,9 @@ int run_dem(const DemOptions& options) {
                          {"total", e.total()},
                          {"largest_total_logged", max_energy}};
   summary["neighbour_rebuilds"] = system.neighbours().rebuilds();
-  summary["wall_time"] = wall;
-  summary["step_time"] = stepping;
+  summary["wall_time"] = wall;  // of the whole run, over its restarts
+  summary["wall_time_since_restart"] = wall - clock.before_restart();
+  summary["step_time"] = stepping;  // this run's
   const Json balance = load_balance(system, stepping);
   const double slowest =
       *std::max_element(balance["step_time"].begin(), balance["step_time"].end());

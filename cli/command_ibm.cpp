@@ -5,7 +5,6 @@
 #include <mpi.h>
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <cmath>
 #include <deque>
 #include <fstream>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/run_clock.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/hdf5_file.hpp"
@@ -109,8 +109,6 @@ struct IbmOptions {
 void write_ibm_checkpoint(const std::filesystem::path& path, const ibm::DirectForcing& solver,
                           const std::deque<Sample>& samples, const std::string& case_text,
                           double wall_time) {
-  // Parallel HDF5 wants an attribute's value the same on every rank: rank 0's clock.
-  MPI_Bcast(&wall_time, 1, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
   Hdf5Writer h5(path, PETSC_COMM_WORLD);
   h5.attribute("case", case_text);
   h5.attribute("wall_time", wall_time);
@@ -138,7 +136,7 @@ std::deque<Sample> read_ibm_checkpoint(const std::filesystem::path& path,
 
 int run_ibm(const IbmOptions& ibm_options) {
   const CommonOptions& options = ibm_options.common;
-  const auto start = std::chrono::steady_clock::now();
+  RunClock clock;
   const CaseFile file = CaseFile::load(options.case_file, options.overrides);
   Schema schema;
   ibm::declare_ibm_keys(schema, file);
@@ -153,17 +151,11 @@ int run_ibm(const IbmOptions& ibm_options) {
   const flow::StaggeredGrid& grid = *p.grid;
 
   std::deque<Sample> samples;
-  double wall_before = 0;  // the wall time of the runs before the restart
-  const auto wall_time = [&] {
-    return wall_before +
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
   if (!ibm_options.restart.empty()) {
     if (!std::filesystem::exists(ibm_options.restart))
       throw InputError("--restart " + ibm_options.restart + ": no such file");
     samples = read_ibm_checkpoint(ibm_options.restart, solver, c.resolved_toml());
-    // A checkpoint from before this attribute: the wall time counts from the restart.
-    wall_before = read_hdf5_attribute_or(ibm_options.restart, "wall_time", 0);
+    clock.continue_from(ibm_options.restart);
     spdlog::info("restarted from {} at t = {:.6g} (step {})", ibm_options.restart, solver.time(),
                  solver.step_count());
   } else if (!ibm_options.initial_flow.empty()) {
@@ -258,7 +250,7 @@ int run_ibm(const IbmOptions& ibm_options) {
     if (fields_every && solver.step_count() % fields_every == 0) write_fields();
     const bool checkpoint_due = checkpoint_every && solver.step_count() % checkpoint_every == 0;
     if (wall_checkpoint.due() || checkpoint_due)
-      write_ibm_checkpoint(dir / "checkpoint.h5", solver, samples, case_text, wall_time());
+      write_ibm_checkpoint(dir / "checkpoint.h5", solver, samples, case_text, clock.total());
     progress.update(solver.step_count() - first_step, t);
   }
   progress.finish();
@@ -270,14 +262,14 @@ int run_ibm(const IbmOptions& ibm_options) {
         solver.steps_at_pass_limit(), solver.step_count() - first_step, solver.last_pass_change(),
         solver.passes_per_step());
   if (fields_step != solver.step_count()) write_fields();  // the final field, unless just written
-  write_ibm_checkpoint(dir / "checkpoint.h5", solver, samples, case_text, wall_time());
+  write_ibm_checkpoint(dir / "checkpoint.h5", solver, samples, case_text, clock.total());
   if (csv.is_open()) {
     csv.close();
     commit_partial(dir / "forces.csv");
   }
   if (!converged) last = window(samples, solver.time() - p.steady_window, solver.time());
 
-  const double wall = wall_time();
+  const double wall = clock.total();
   const auto& timings = solver.timings();  // of this run's steps only
   const long steps_run = std::max(1L, solver.step_count() - first_step);
   Json summary;
@@ -321,7 +313,7 @@ int run_ibm(const IbmOptions& ibm_options) {
   summary["forcing_passes_per_step"] = solver.passes_per_step();
   summary["steps_at_pass_limit"] = solver.steps_at_pass_limit();
   summary["wall_time"] = wall;
-  summary["wall_time_since_restart"] = wall - wall_before;
+  summary["wall_time_since_restart"] = wall - clock.before_restart();
   summary["seconds_per_cell_step"] = timings.total() / (double(grid.cell_count()) * steps_run);
   summary["poisson_iterations_per_step"] = double(timings.poisson_iterations) / steps_run;
   summary["restarted_from"] = ibm_options.restart;

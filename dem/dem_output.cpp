@@ -136,7 +136,7 @@ void EnergyLog::close() {
 }
 
 void write_checkpoint(const std::filesystem::path& path, DemSystem& system,
-                      const std::string& case_text) {
+                      const std::string& case_text, std::optional<double> wall_time) {
   const DemSystem::State state = system.checkpoint();
   const Particles& p = system.particles;
   const std::size_t n = p.size();
@@ -149,6 +149,7 @@ void write_checkpoint(const std::filesystem::path& path, DemSystem& system,
   h5.attribute("code_version", code_version());
   h5.attribute("case", case_text);
   h5.attribute("format", "shapeflow-dem-checkpoint-2");
+  if (wall_time) h5.attribute("wall_time", *wall_time);
   h5.write_rows("/time_steps",
                 first ? std::vector<double>{state.time, double(state.steps), state.hard_collisions}
                       : std::vector<double>{},

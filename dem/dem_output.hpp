@@ -3,6 +3,7 @@
 // energies time series (CSV) and checkpoints (HDF5) to restart from.
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,10 @@ class EnergyLog {
   bool writer_ = false;  // rank 0 writes; every rank computes the energies
 };
 
+// `wall_time`, when given, is the run's wall time so far (its cost over restarts), stored as the
+// root attribute of that name. Collective.
 void write_checkpoint(const std::filesystem::path& path, DemSystem& system,
-                      const std::string& case_text);
+                      const std::string& case_text, std::optional<double> wall_time = std::nullopt);
 // Replaces the particles and the state of `system` (built from the same case) by the checkpoint's.
 void read_checkpoint(const std::filesystem::path& path, DemSystem& system);
 

@@ -84,6 +84,9 @@ void Hdf5Writer::attribute(const std::string& path, const std::string& value) {
 }
 
 void Hdf5Writer::attribute(const std::string& path, double value) {
+  // Parallel HDF5 wants one value on every rank; a clock or a rank's sum may differ in the last
+  // digits, so rank 0's is the file's.
+  MPI_Bcast(&value, 1, MPI_DOUBLE, 0, comm_);
   write_attribute(path, H5T_NATIVE_DOUBLE, &value);
 }
 

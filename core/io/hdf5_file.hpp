@@ -20,8 +20,9 @@ class Hdf5Writer {
   Hdf5Writer(const Hdf5Writer&) = delete;
   Hdf5Writer& operator=(const Hdf5Writer&) = delete;
 
-  // Attributes (the same value on every rank): "name" on the root group, "CD/form" on the group
-  // or dataset CD (a group is created when nothing of that name exists yet).
+  // Attributes (the same value on every rank; a number is rank 0's): "name" on the root group,
+  // "CD/form" on the group or dataset CD (a group is created when nothing of that name exists
+  // yet). Collective.
   void attribute(const std::string& path, const std::string& value);
   void attribute(const std::string& path, double value);
 

@@ -137,11 +137,16 @@ TEST_F(BedCommand, RestartContinuesBitForBit) {
   ASSERT_EQ(test::run("bed " + c + " -o " + straight.string()).exit_code, 0);
   const auto first = test::run("bed " + c + " -o " + split.string() + " --set run.end_time=0.03");
   ASSERT_EQ(first.exit_code, 0) << first.output;
+  const double carried = test::checkpoint_wall_time(split / "checkpoint.h5");
+  EXPECT_GT(carried, 0.0);
+  EXPECT_LE(carried, summary(split)["wall_time"].get<double>());
   // As if the first part had been stopped: its history never renamed from its partial file.
   std::filesystem::rename(split / "history.csv", split / ".history.csv.partial");
   const auto second = test::run("bed " + c + " -o " + split.string() + " --restart " +
                                 (split / "checkpoint.h5").string());
   ASSERT_EQ(second.exit_code, 0) << second.output;
+  // The summary's wall_time is the whole run's (the first part's carried in the checkpoint).
+  EXPECT_NEAR(test::wall_time_before_restart(summary(split)), carried, 1e-9 * carried);
   for (const char* f : {"history.csv", "voidage_profile.csv", "orientation.csv"})
     EXPECT_EQ(read(straight / f), read(split / f)) << f;
   // The particle snapshots continue the first part's series instead of writing over it.

@@ -112,9 +112,14 @@ TEST_F(ChannelCommand, RestartContinuesBitForBit) {
     const auto first =
         test::run("channel " + c + " -o " + split.string() + " --set run.end_time=0.035");
     ASSERT_EQ(first.exit_code, 0) << first.output;
+    const double carried = test::checkpoint_wall_time(split / "checkpoint.h5");
+    EXPECT_GT(carried, 0.0);
+    EXPECT_LE(carried, summary(split)["wall_time"].get<double>());
     const auto second = test::run("channel " + c + " -o " + split.string() + " --restart " +
                                   (split / "checkpoint.h5").string());
     ASSERT_EQ(second.exit_code, 0) << second.output;
+    // The summary's wall_time is the whole run's (the first part's carried in the checkpoint).
+    EXPECT_NEAR(test::wall_time_before_restart(summary(split)), carried, 1e-9 * carried) << kind;
     EXPECT_EQ(summary(straight)["bulk_velocity"].get<double>(),
               summary(split)["bulk_velocity"].get<double>());
     EXPECT_EQ(read(straight / "profiles.csv"), read(split / "profiles.csv")) << kind;

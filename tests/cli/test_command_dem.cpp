@@ -9,6 +9,7 @@
 
 #include "core/io/hdf5_file.hpp"
 #include "core/math.hpp"
+#include "tests/cli/cli_fixtures.hpp"
 #include "tests/cli/run_command.hpp"
 #include "tests/core/shapes/mesh_fixtures.hpp"
 
@@ -65,6 +66,11 @@ TEST_F(DemCommand, RestartContinuesBitForBit) {
   const auto r = test::run("dem " + c + " --restart " + (first / "checkpoint.h5").string() +
                            " -o " + second.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  // The summary's wall_time is the whole run's (the first part's carried in the checkpoint).
+  const double carried = test::checkpoint_wall_time(first / "checkpoint.h5");
+  EXPECT_GT(carried, 0.0);
+  EXPECT_LE(carried, test::read_summary(first)["wall_time"].get<double>());
+  EXPECT_NEAR(test::wall_time_before_restart(test::read_summary(second)), carried, 1e-9 * carried);
   for (const char* name : {"/particles/position", "/particles/velocity", "/particles/orientation",
                            "/particles/omega_body", "/contacts/history", "/walls/history"}) {
     const auto a = read_hdf5_dataset(whole / "checkpoint.h5", name);

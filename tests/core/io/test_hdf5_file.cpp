@@ -31,6 +31,7 @@ TEST(Hdf5Writer, RowsFromEveryRankInRankOrder) {
     Hdf5Writer h5(dir / "rows.h5", MPI_COMM_WORLD);
     h5.attribute("code_version", "test");
     h5.attribute("time", 1.5);
+    h5.attribute("clock", 7.0 + rank);  // differs per rank, as a wall clock does: rank 0's kept
     h5.write_rows("/rows", rows, 3);
     EXPECT_FALSE(std::filesystem::exists(dir / "rows.h5"));  // still under its partial name
     h5.close();
@@ -48,6 +49,7 @@ TEST(Hdf5Writer, RowsFromEveryRankInRankOrder) {
     EXPECT_EQ(read_hdf5_string_attribute(dir / "rows.h5", "code_version"), "test");
     // An attribute a later version added: its value when present, the fallback when not.
     EXPECT_EQ(read_hdf5_attribute_or(dir / "rows.h5", "time", -1), 1.5);
+    EXPECT_EQ(read_hdf5_attribute(dir / "rows.h5", "clock"), 7.0);
     EXPECT_EQ(read_hdf5_attribute_or(dir / "rows.h5", "added_later", -1), -1);
     EXPECT_EQ(read_hdf5_attribute_or(dir / "rows.h5", "/no_such_group/time", -1), -1);
   }
