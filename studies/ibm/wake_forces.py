@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The forces of an unsteady `shapeflow ibm` run over time: the sphere's wake at Re = 300.
 
-Usage: wake_forces.py RUN_DIR OUT.png [--from T]
+Usage: wake_forces.py RUN_DIR OUT.png [--from T] [--re RE]
 
 Reads the run's forces.csv (or, while it runs, .forces.csv.partial) and draws three panels:
 C_D against time; the lateral force coefficient, |(F_y, F_z)| on the same scale as C_D, with its
@@ -12,8 +12,8 @@ the run has finished, the Strouhal number the solver found (summary.json: whole 
 ibm/shedding.cpp). The solver's numbers are the results; this script only reads and draws.
 
 Reference (docs/validation.md, references.md): Johnson & Patel 1999 (JFM 378) at Re = 300, a
-periodic planar-symmetric wake with mean C_D 0.656, mean lift 0.069 and St 0.137; issue 4 asks
-for St 0.13 to 0.14.
+periodic planar-symmetric wake with mean C_D 0.656, mean lift 0.069 and St 0.137, drawn when the
+run is at Re 300 (its summary's, or --re for a run without one); issue 4 asks for St 0.13 to 0.14.
 """
 import argparse
 import json
@@ -43,6 +43,9 @@ def main():
     parser.add_argument("out", type=pathlib.Path)
     parser.add_argument("--from", dest="start", type=float, default=None,
                         help="start of the window for the means and the spectrum (d/U)")
+    parser.add_argument("--re", type=float, default=None,
+                        help="the run's Reynolds number when it has no summary.json yet "
+                             "(default: the summary's, else 300)")
     args = parser.parse_args()
 
     f, name = read_forces(args.run)
@@ -64,13 +67,15 @@ def main():
 
     summary_path = args.run / "summary.json"
     summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
+    reynolds = args.re if args.re is not None else summary.get("Re", 300)
+    at_300 = abs(reynolds - 300) < 1e-9  # Johnson & Patel's figures are of Re 300 only
+    jp = lambda key: f"; Johnson & Patel (Re 300) {JOHNSON_PATEL[key]}" if at_300 else ""
     print(f"{args.run} ({name}), t = {t[0]:.4g} to {t[-1]:.4g}; window from t = {start:.4g}:")
-    print(f"  C_D {cd[w].mean():.4f} (rms {cd[w].std():.2e}); Johnson & Patel {JOHNSON_PATEL['CD']}")
+    print(f"  C_D {cd[w].mean():.4f} (rms {cd[w].std():.2e}){jp('CD')}")
     pointed = direction[w][~np.isnan(direction[w])]
     where = (f"direction {pointed.mean():.1f} deg (spread {pointed.std():.2f})" if pointed.size
              else "too small to point")
-    print(f"  lateral {lateral[w].mean():.4f} (rms {lateral[w].std():.2e}), {where}; "
-          f"Johnson & Patel {JOHNSON_PATEL['CL']}")
+    print(f"  lateral {lateral[w].mean():.4f} (rms {lateral[w].std():.2e}), {where}{jp('CL')}")
     print(f"  spectrum's peak f d / U = {peak:.4f} (resolution {1 / (t[w][-1] - t[w][0]):.4f})")
     if "strouhal" in summary:
         print(f"  the solver's Strouhal number {summary['strouhal']:.4f} over "
@@ -79,12 +84,16 @@ def main():
 
     fig, ax = plt.subplots(3, 1, figsize=(7.5, 8.5))
     ax[0].plot(t, cd, lw=0.8, label="shapeflow")
-    ax[0].axhline(JOHNSON_PATEL["CD"], color="k", ls="--", lw=0.8, label="Johnson & Patel, mean")
+    if at_300:
+        ax[0].axhline(JOHNSON_PATEL["CD"], color="k", ls="--", lw=0.8,
+                      label="Johnson & Patel, mean")
     ax[0].set_ylabel("$C_D$")
     ax[0].set_ylim(np.percentile(cd, 2) - 0.02, np.percentile(cd, 98) + 0.02)
     ax[0].legend(loc="upper right", fontsize=8)
     ax[1].plot(t, lateral, lw=0.8, label="lateral $|(F_y, F_z)|$")
-    ax[1].axhline(JOHNSON_PATEL["CL"], color="k", ls="--", lw=0.8, label="Johnson & Patel, mean")
+    if at_300:
+        ax[1].axhline(JOHNSON_PATEL["CL"], color="k", ls="--", lw=0.8,
+                      label="Johnson & Patel, mean")
     ax[1].set_ylabel("lateral coefficient")
     twin = ax[1].twinx()
     twin.plot(t, direction, color="0.6", lw=0.6)
@@ -101,7 +110,7 @@ def main():
     ax[2].set_xlabel(f"f d / U (window from t = {start:.4g})")
     ax[2].set_ylabel("power of the lateral coefficient")
     ax[2].legend(loc="upper right", fontsize=8)
-    fig.suptitle(f"{args.run.name}: Re = {summary.get('Re', 300):g}")
+    fig.suptitle(f"{args.run.name}: Re = {reynolds:g}")
     fig.tight_layout()
     tmp = args.out.with_name(args.out.stem + ".partial" + args.out.suffix)
     fig.savefig(tmp, dpi=120)
