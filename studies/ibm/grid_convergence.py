@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The observed order of a grid study from `shapeflow ibm` runs that differ only in d/h.
 
-    grid_convergence.py [--quantity CD|CL|CT] [--reference C] [--correction F] [--figure FILE]
+    grid_convergence.py [--quantity CD[,CL,CT]] [--reference C] [--correction F] [--figure FILE]
                         RUN_DIR RUN_DIR RUN_DIR [...]
 
 reads each run's summary.json (d_eq_over_h and the coefficient, C_D unless --quantity says
@@ -9,9 +9,10 @@ otherwise) and from the three finest grids prints the observed order p, the Rich
 extrapolation and Roache's (1994) grid convergence index GCI = 1.25 |C3 - C2| / (r^p - 1) / |C3|
 as the error band of the finest grid (C3 finest, r its refinement ratio over C2). The ratios need
 not be equal: p then solves the fixed point of Celik et al. (2008, J. Fluids Eng. 130, 078001,
-eqs. 3a-3c), p = |ln|(C1 - C2) / (C2 - C3)| + q(p)| / ln r32 with
-q(p) = ln((r32^p - s) / (r21^p - s)), r21 = n2 / n1, r32 = n3 / n2, s the sign of the ratio of the
-differences; with equal ratios q = 0 and p = ln|(C1 - C2) / (C2 - C3)| / ln r.
+eqs. 3a-3c), p = (ln|(C1 - C2) / (C2 - C3)| + q(p)) / ln r32 with
+q(p) = ln((r32^p - 1) / (r21^p - 1)), r21 = n2 / n1, r32 = n3 / n2 (Celik's sign s is 1: differences
+of opposite sign, or a p <= 0 from differences that grow, give no order); with equal ratios q = 0
+and p = ln|(C1 - C2) / (C2 - C3)| / ln r.
 With --figure it draws the coefficient against h/d with the extrapolated curve C_inf + K h^p and
 the reference. --correction multiplies every value by a factor measured apart (the blockage of
 the runs' box against an unbounded one, docs/validation.md); the order does not depend on it.
