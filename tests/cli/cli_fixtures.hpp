@@ -22,21 +22,6 @@ inline nlohmann::json read_summary(const std::filesystem::path& run) {
   return nlohmann::json::parse(std::ifstream(run / "summary.json"));
 }
 
-// The root attribute `wall_time` of a checkpoint: what the run had cost when it wrote it.
-inline double checkpoint_wall_time(const std::filesystem::path& checkpoint) {
-  const hid_t f = H5Fopen(checkpoint.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  double value = -1;
-  const bool found = f >= 0 && H5Aexists(f, "wall_time") > 0;
-  if (found) {
-    const hid_t a = H5Aopen(f, "wall_time", H5P_DEFAULT);
-    H5Aread(a, H5T_NATIVE_DOUBLE, &value);
-    H5Aclose(a);
-  }
-  if (f >= 0) H5Fclose(f);
-  if (!found) throw std::runtime_error("no wall_time in " + checkpoint.string());
-  return value;
-}
-
 // A restarted run's summary counts the wall time of the runs before it: its wall_time less
 // wall_time_since_restart is what the checkpoint it started from carried.
 inline double wall_time_before_restart(const nlohmann::json& summary) {

@@ -137,7 +137,7 @@ TEST_F(BedCommand, RestartContinuesBitForBit) {
   ASSERT_EQ(test::run("bed " + c + " -o " + straight.string()).exit_code, 0);
   const auto first = test::run("bed " + c + " -o " + split.string() + " --set run.end_time=0.03");
   ASSERT_EQ(first.exit_code, 0) << first.output;
-  const double carried = test::checkpoint_wall_time(split / "checkpoint.h5");
+  const double carried = read_hdf5_attribute(split / "checkpoint.h5", "wall_time");
   EXPECT_GT(carried, 0.0);
   EXPECT_LE(carried, summary(split)["wall_time"].get<double>());
   // As if the first part had been stopped: its history never renamed from its partial file.

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/io/hdf5_file.hpp"
 #include "tests/cli/cli_fixtures.hpp"
 #include "tests/cli/run_command.hpp"
 #include "tests/core/shapes/mesh_fixtures.hpp"
@@ -112,7 +113,7 @@ TEST_F(ChannelCommand, RestartContinuesBitForBit) {
     const auto first =
         test::run("channel " + c + " -o " + split.string() + " --set run.end_time=0.035");
     ASSERT_EQ(first.exit_code, 0) << first.output;
-    const double carried = test::checkpoint_wall_time(split / "checkpoint.h5");
+    const double carried = read_hdf5_attribute(split / "checkpoint.h5", "wall_time");
     EXPECT_GT(carried, 0.0);
     EXPECT_LE(carried, summary(split)["wall_time"].get<double>());
     const auto second = test::run("channel " + c + " -o " + split.string() + " --restart " +

@@ -67,7 +67,7 @@ TEST_F(DemCommand, RestartContinuesBitForBit) {
                            " -o " + second.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // The summary's wall_time is the whole run's (the first part's carried in the checkpoint).
-  const double carried = test::checkpoint_wall_time(first / "checkpoint.h5");
+  const double carried = read_hdf5_attribute(first / "checkpoint.h5", "wall_time");
   EXPECT_GT(carried, 0.0);
   EXPECT_LE(carried, test::read_summary(first)["wall_time"].get<double>());
   EXPECT_NEAR(test::wall_time_before_restart(test::read_summary(second)), carried, 1e-9 * carried);

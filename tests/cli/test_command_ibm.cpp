@@ -121,7 +121,7 @@ TEST_F(IbmCommand, RestartContinuesBitForBit) {
   EXPECT_EQ(summary(second)["forcing_passes_per_step"].get<double>(),
             summary(whole)["forcing_passes_per_step"].get<double>());
   EXPECT_GT(summary(whole)["forcing_passes_per_step"].get<double>(), 3.0);  // the rule's passes
-  const double carried = test::checkpoint_wall_time(first / "checkpoint.h5");
+  const double carried = read_hdf5_attribute(first / "checkpoint.h5", "wall_time");
   EXPECT_GT(carried, 0.0);
   EXPECT_LE(carried, summary(first)["wall_time"].get<double>());
   EXPECT_NEAR(test::wall_time_before_restart(summary(second)), carried, 1e-9 * carried);
