@@ -2,7 +2,6 @@
 // Writes forces.csv (time series of force, torque and coefficients) and summary.json with the
 // coefficients averaged over the final window, their spread, and whether the run converged.
 #include <fmt/format.h>
-#include <mpi.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
