@@ -49,6 +49,7 @@ Command register_dem_command(CLI::App& app);
 Command register_ibm_command(CLI::App& app);
 Command register_correlation_command(CLI::App& app);
 Command register_fit_command(CLI::App& app);
+Command register_extrapolate_command(CLI::App& app);
 Command register_sweep_command(CLI::App& app);
 Command register_channel_command(CLI::App& app);
 Command register_bed_command(CLI::App& app);

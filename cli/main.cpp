@@ -28,10 +28,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", code_version());
   app.require_subcommand(1);
   std::vector<cli::Command> commands{
-      cli::register_shape_command(app),   cli::register_dem_command(app),
-      cli::register_ibm_command(app),     cli::register_sweep_command(app),
-      cli::register_fit_command(app),     cli::register_correlation_command(app),
-      cli::register_channel_command(app), cli::register_bed_command(app)};
+      cli::register_shape_command(app),       cli::register_dem_command(app),
+      cli::register_ibm_command(app),         cli::register_sweep_command(app),
+      cli::register_fit_command(app),         cli::register_extrapolate_command(app),
+      cli::register_correlation_command(app), cli::register_channel_command(app),
+      cli::register_bed_command(app)};
 
   std::vector<std::string> reversed(ours.rbegin(), ours.rend());
   try {

@@ -27,6 +27,7 @@ add_library(shapeflow_correlations
   voidage/ergun_wen_yu.cpp
   campaign_results.cpp
   fit_campaign.cpp
+  grid_extrapolation.cpp
   fit.cpp
 )
 target_link_libraries(shapeflow_correlations PUBLIC shapeflow_core PRIVATE Boost::headers)

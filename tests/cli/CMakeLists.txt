@@ -1,7 +1,8 @@
 # The test programs that start shapeflow must not start MPI themselves (a child of an MPI process
 # cannot start its own): the fit tests write their campaigns as CSV.
 shapeflow_test(test_cli LABELS unit LIBRARIES shapeflow_correlations SOURCES test_command_shape.cpp
-  test_command_correlation.cpp test_command_fit.cpp ../core/shapes/mesh_fixtures.cpp)
+  test_command_correlation.cpp test_command_fit.cpp test_command_extrapolate.cpp
+  ../core/shapes/mesh_fixtures.cpp)
 target_compile_definitions(test_cli PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
 add_dependencies(test_cli shapeflow)
 

@@ -9,6 +9,7 @@ shapeflow_test(test_correlations_unit LABELS unit LIBRARIES shapeflow_correlatio
   test_range_guard.cpp
   test_fit.cpp
   test_fit_campaign.cpp
+  test_grid_extrapolation.cpp
   voidage/test_voidage_law.cpp
   voidage/test_di_felice_1994.cpp
   voidage/test_beetstra_2007.cpp
