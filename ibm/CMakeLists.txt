@@ -4,6 +4,7 @@ add_library(shapeflow_ibm
   kernels/delta_kernel.cpp
   kernels/roma3.cpp
   kernels/peskin4.cpp
+  kernels/hat2.cpp
   immersed_body.cpp
   marker_coupling.cpp
   direct_forcing.cpp

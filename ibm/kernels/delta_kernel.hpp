@@ -1,6 +1,6 @@
 #pragma once
 // Regularised delta kernels of the immersed-boundary method, one class each, chosen by name. A
-// kernel phi(r) of the distance in cells; in 3D delta_h(x) = prod_d phi(x_d / h_d) / h_d. Both
+// kernel phi(r) of the distance in cells; in 3D delta_h(x) = prod_d phi(x_d / h_d) / h_d. All
 // kernels here are even, vanish beyond their support, and for every shift satisfy
 // sum_j phi(r - j) = 1 (unit mass) and sum_j (r - j) phi(r - j) = 0 (first moment), so that
 // interpolation reproduces linear fields and spreading conserves force and torque.

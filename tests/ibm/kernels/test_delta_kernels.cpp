@@ -1,6 +1,7 @@
 // The kernels' defining properties (Roma et al. 1999; Peskin 2002, sec. 6): even, zero outside
 // the support, largest at zero and decreasing, unit mass and zero first moment for every shift of
-// the grid (to rounding), and for Peskin's kernel the sum of squares 3/8.
+// the grid (to rounding), and for Peskin's kernel the sum of squares 3/8. The hat is exactly
+// linear interpolation: its weights are 1 - s and s at a shift s.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,6 +27,10 @@ TEST(DeltaKernels, UnitMassZeroFirstMomentAtEveryShift) {
       EXPECT_NEAR(moment, 0.0, 1e-14) << name << " shift " << shift;
       if (name == "peskin4") {
         EXPECT_NEAR(squares, 3.0 / 8.0, 1e-14) << shift;
+      }
+      if (name == "hat2") {
+        EXPECT_NEAR((*phi)(shift), 1 - shift, 1e-15);
+        EXPECT_NEAR((*phi)(shift - 1), shift, 1e-15);
       }
     }
   }
