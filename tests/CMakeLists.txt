@@ -23,6 +23,12 @@ function(shapeflow_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  if(SHAPEFLOW_SANITIZE)
+    # AddressSanitizer and UBSan run the same tests 3 to 10 times slower: a limit meant to catch
+    # a hang must not catch the instrumentation (test_flow_unit took over 300 s under ASan on a
+    # loaded 2-core machine, 43 s in the release build beside it).
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 4")
+  endif()
   if(T_RANKS)
     add_test(NAME ${name}_np${T_RANKS}
              COMMAND ${SHAPEFLOW_MPIEXEC} -n ${T_RANKS} $<TARGET_FILE:${name}>)
