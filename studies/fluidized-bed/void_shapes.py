@@ -81,10 +81,10 @@ def solid_fraction(path, case):
 
 
 def voids(fraction, top):
-    """(W, H, area, height of the centroid over the bed's top, mask) of each void inside the bed."""
+    """(W, H, area, centroid height over the bed's top, mask) of each void inside the bed."""
     z = (np.arange(fraction.shape[1]) + 0.5) * BIN
     inside = (z > FLOOR) & (z < top)
-    labels, count = ndimage.label(fraction < VOID_SOLID_FRACTION)
+    labels, _ = ndimage.label(fraction < VOID_SOLID_FRACTION)
     found = []
     for k, where in enumerate(ndimage.find_objects(labels), start=1):
         mask = labels[where] == k
