@@ -28,11 +28,11 @@ outlined, and the area-weighted distribution of W/H of every run.
 """
 import pathlib
 import sys
-import tomllib
 
 import h5py
 import matplotlib
 import numpy as np
+from plot_snapshot import read_case  # this folder's: the case text a snapshot carries
 from scipy import ndimage
 
 matplotlib.use("Agg")
@@ -44,12 +44,6 @@ VOID_SOLID_FRACTION = 0.3
 SMALLEST_VOID = 25e-6  # m^2: smaller gaps are the packing's, not bubbles
 FLOOR = 3e-3
 SLAB = 3.0
-
-
-def read_case(path):
-    with h5py.File(path, "r") as f:
-        case = f.attrs["case"]
-    return tomllib.loads(case.decode() if isinstance(case, bytes) else str(case))
 
 
 def snapshots(run, start, until):
@@ -157,7 +151,8 @@ def main():
         for t, path in frames:
             fraction, top = solid_fraction(path, case)
             correlations.append(correlation_sums(fraction, top))
-            for w, h, area, height, _ in voids(fraction, top):
+            found = voids(fraction, top)  # the last frame's are drawn
+            for w, h, area, height, _ in found:
                 ratios.append(w / h)
                 areas.append(area)
                 heights.append(height)
@@ -183,11 +178,9 @@ def main():
                          if len(areas) else None, histtype="step", lw=1.2,
                          label=f"{label}: Lx/Lz {lx / lz:.2f}, median W/H {median:.2f}, "
                          f"slabs {slabs:.0%}")
-        t, path = frames[-1]
-        fraction, top = solid_fraction(path, case)
         extent = (0, 1e3 * fraction.shape[0] * BIN, 0, 1e3 * fraction.shape[1] * BIN)
         ax.imshow(fraction.T, origin="lower", extent=extent, cmap="Greys", vmin=0, vmax=0.6)
-        for *_, mask in voids(fraction, top):
+        for *_, mask in found:
             ax.contour(mask.T.astype(float), levels=[0.5], extent=extent, colors="tab:red",
                        linewidths=0.8)
         ax.axhline(1e3 * top, color="tab:blue", lw=0.6, ls=":")
