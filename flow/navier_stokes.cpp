@@ -191,9 +191,10 @@ void NavierStokes::set_velocity(const std::function<Vec3(const Vec3&)>& velocity
   for (int c = 0; c < 3; ++c) {
     OwnedField u(grid_.dm(), velocity_[c]);
     for_owned(grid_, [&](const std::array<int, 3>& n) {
+      const Vec3 at = grid_.position(c, n[0], n[1], n[2]);
       u(n[0], n[1], n[2]) = grid_.boundary_face(c, n[c])
-                                ? grid_.boundaries().side[c][n[c] == 0 ? 0 : 1].velocity(c)
-                                : velocity(grid_.position(c, n[0], n[1], n[2]))(c);
+                                ? grid_.boundaries().normal_velocity(c, n[c] == 0 ? 0 : 1, at)
+                                : velocity(at)(c);
     });
   }
   assemble_momentum_matrices();
