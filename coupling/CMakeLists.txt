@@ -15,6 +15,7 @@ add_library(shapeflow_coupling
   particle_case.cpp
   channel_particle_statistics.cpp
   bed_case.cpp
+  distributor.cpp
   bed_statistics.cpp
 )
 target_link_libraries(shapeflow_coupling PUBLIC shapeflow_ibm shapeflow_dem shapeflow_correlations)

@@ -8,6 +8,7 @@
 #include <mpi.h>
 
 #include "core/error.hpp"
+#include "coupling/distributor.hpp"
 #include "coupling/point_particle_coupling.hpp"
 
 namespace shapeflow::coupling {
@@ -21,6 +22,18 @@ void declare_bed_keys(Schema& s) {
       .with_unit("m/s")
       .positive()
       .describe("superficial gas velocity through the distributor");
+  s.real("bed.distributor_nonuniformity")
+      .at_least(0)
+      .at_most(0.5)
+      .by_default(0.0)
+      .describe(
+          "root-mean-square deviation of the distributor's inflow from uniform, relative, one "
+          "random value per gas cell of the plate, the flux unchanged (0: exactly uniform; a "
+          "real plate's irregularities seed bubbles, coupling/distributor.hpp)");
+  s.integer("bed.distributor_seed")
+      .at_least(0)
+      .by_default(std::int64_t{1})
+      .describe("seed of the distributor's pattern (another seed, another plate)");
   s.real_list("bed.processors")
       .by_default(std::vector<double>{0, 0, 0})
       .describe(
@@ -100,13 +113,22 @@ BedSetup build_bed(const Case& c, MPI_Comm comm) {
     axes[std::size_t(d)] = flow::Axis::uniform(0, size[d], int(cells[d]));
   }
   bed.inflow_velocity = c.real("bed.inflow_velocity");
+  const DistributorPattern distributor = [&] {
+    try {
+      return DistributorPattern(axes[0], axes[1], bed.inflow_velocity,
+                                c.real("bed.distributor_nonuniformity"),
+                                std::uint64_t(c.integer("bed.distributor_seed")));
+    } catch (const Error& e) {
+      c.fail("bed.distributor_nonuniformity", e.what());
+    }
+  }();
   const Vec3 inflow(0, 0, bed.inflow_velocity);
   const auto side = c.string("bed.gas_walls") == "no-slip" ? flow::BoundaryCondition::wall()
                                                            : flow::BoundaryCondition::slip();
   flow::Boundaries b;
   b.side[0] = {side, side};
   b.side[1] = {side, side};
-  b.side[2] = {flow::BoundaryCondition::inflow(inflow), flow::BoundaryCondition::outflow(inflow)};
+  b.side[2] = {distributor.inflow(), flow::BoundaryCondition::outflow(inflow)};
   // Three ghost layers, one more than the flow's stencils need: the void fraction's kernel
   // (up to two cells) spreads from a clump's spheres, which stand out of a rank's cells by up to
   // their offset from the particle's centre and by the distance a particle travels before the

@@ -29,6 +29,7 @@ const std::string bed = R"(
 size = [0.024, 0.008, 0.06]
 cells = [8, 3, 20]
 inflow_velocity = 0.9
+distributor_nonuniformity = 0.1  # a plate of its own in every test: the same on every rank
 
 [flow]
 viscosity = 1.33e-5
@@ -224,6 +225,7 @@ TEST_F(BedCommand, RefusesBadInputBeforeAnyOutput) {
        "bed.processors"},
       {replace(bed, "seed = 3", "gravity = [9.81, 0, 0]"), "dem.gravity"},
       {replace(bed, "density = 1.28", "density = 1.28\nupwinding = 2"), "flow.upwinding"},
+      {replace(bed, "nonuniformity = 0.1", "nonuniformity = 0.7"), "bed.distributor_nonuniformity"},
       {bed + "\n[coupling]\nvoidage_law = \"no-such-law\"\n", "coupling.voidage_law"},
       {bed + "\n[coupling]\nmode = \"one-way\"\n", "coupling.mode"},
       {replace(bed, "probe_height = 0.015", "probe_height = 0.2"), "output.probe_height"},
