@@ -28,8 +28,8 @@ void declare_bed_keys(Schema& s) {
       .by_default(0.0)
       .describe(
           "root-mean-square deviation of the distributor's inflow from uniform, relative, one "
-          "random value per gas cell of the plate, the flux unchanged (0: exactly uniform; a "
-          "real plate's irregularities seed bubbles, coupling/distributor.hpp)");
+          "random value per gas cell of the plate, the flux unchanged (0: exactly uniform, as "
+          "no real plate is; coupling/distributor.hpp)");
   s.integer("bed.distributor_seed")
       .at_least(0)
       .by_default(std::int64_t{1})

@@ -1,9 +1,9 @@
 #pragma once
 // The gas inflow through a fluidized bed's distributor plate at z = 0. A real plate is never
-// exactly uniform: its holes and their blockages give each patch its own flow, and those
-// irregularities seed the bubbles. An exactly uniform inflow on a grid has nothing to break its
-// symmetry across the width but the particles, and can grow gas layers across the bed instead
-// (studies/fluidized-bed/README.md, "Are the flat voids the grid's?").
+// exactly uniform: its holes and their blockages give each patch its own flow. An exactly uniform
+// inflow leaves nothing but the particles to break the symmetry across the width, a suspect for
+// the gas layers the bed grows instead of bubbles; at 10% the pattern leaves them as flat
+// (studies/fluidized-bed/README.md, "The other suspects, and a second realisation").
 //
 // The pattern: one relative deviation z_ij per gas cell (i, j) of the plate, drawn uniform and
 // then shifted and scaled to zero area-weighted mean and unit area-weighted root mean square, so
