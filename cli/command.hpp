@@ -29,7 +29,8 @@ void add_common_options(CLI::App& command, CommonOptions& options);
 // summary.json, so that an interrupted re-run never looks finished.
 std::filesystem::path prepare_output_dir(const CommonOptions& options);
 
-// --initial-flow: the flow of another run's checkpoint on the same grid, the clock at zero.
+// --initial-flow: the flow of another run's checkpoint (interpolated if its grid is another), the
+// clock at zero.
 void start_flow_from(flow::NavierStokes& flow, const std::string& checkpoint);
 
 // The resolved case without its [run] and [output] sections and its rank layout (the keys named

@@ -387,8 +387,9 @@ Command register_channel_command(CLI::App& app) {
   command->add_option("--restart", options->restart,
                       "continue from a checkpoint.h5 of the same case");
   command->add_option("--initial-flow", options->initial_flow,
-                      "start from the flow of another run's checkpoint.h5 on the same grid (e.g. "
-                      "a developed single-phase channel before the particles go in)");
+                      "start from the flow of another run's checkpoint.h5 (e.g. a developed "
+                      "single-phase channel before the particles go in; another grid is "
+                      "interpolated)");
   return {command, [options] { return run_channel(*options); }};
 }
 

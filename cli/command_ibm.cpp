@@ -159,7 +159,7 @@ int run_ibm(const IbmOptions& ibm_options) {
                  solver.step_count());
   } else if (!ibm_options.initial_flow.empty()) {
     start_flow_from(solver, ibm_options.initial_flow);
-    spdlog::info("flow started from {} (a neighbour's state; the clock starts at 0)",
+    spdlog::info("flow started from {} (another run's state; the clock starts at 0)",
                  ibm_options.initial_flow);
   }
   const auto dir = prepare_output_dir(options);
@@ -348,8 +348,8 @@ Command register_ibm_command(CLI::App& app) {
                       "continue from a checkpoint.h5 of the same case (any number of ranks)");
   command
       ->add_option("--initial-flow", options->initial_flow,
-                   "start the flow from another run's checkpoint.h5 on the same grid (a "
-                   "neighbouring angle of the same Re): a warm start, the clock at 0")
+                   "start the flow from another run's checkpoint.h5 (a neighbouring angle of "
+                   "the same Re, or a coarser grid, interpolated): a warm start, the clock at 0")
       ->excludes("--restart");
   return {command, [options] { return run_ibm(*options); }};
 }

@@ -16,6 +16,7 @@ add_library(shapeflow_flow
   diagnostics.cpp
   field_output.cpp
   checkpoint.cpp
+  interpolated_start.cpp
   voidage_projection.cpp
   direct_solver.cpp
 )

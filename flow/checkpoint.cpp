@@ -38,7 +38,15 @@ std::string side_name(int d, int side) {
 void NavierStokes::write_state(Hdf5Writer& h5) const {
   h5.attribute("time", time_);
   h5.attribute("steps", double(steps_));
-  for (int d = 0; d < 3; ++d) h5.attribute("cells_" + std::to_string(d), double(grid_.cells(d)));
+  int rank;
+  MPI_Comm_rank(grid_.comm(), &rank);
+  for (int d = 0; d < 3; ++d) {
+    h5.attribute("cells_" + std::to_string(d), double(grid_.cells(d)));
+    // The faces let a run on another grid start from this one (flow/interpolated_start.cpp).
+    h5.attribute("periodic_" + std::to_string(d), grid_.periodic(d) ? 1.0 : 0.0);
+    const std::vector<double> none;
+    h5.write_rows("/faces_" + std::to_string(d), rank == 0 ? grid_.axis(d).faces() : none, 1);
+  }
   PetscInt xs, ys, zs, xm, ym, zm;
   PETSC_CHECK(DMDAGetCorners(grid_.dm(), &xs, &ys, &zs, &xm, &ym, &zm));
   const std::array<hsize_t, 3> global{hsize_t(grid_.cells(2)), hsize_t(grid_.cells(1)),
@@ -132,7 +140,10 @@ void NavierStokes::read_state(const std::filesystem::path& file) {
 }
 
 void NavierStokes::start_from(const std::filesystem::path& file) {
-  NavierStokes::read_state(file);
+  if (checkpoint_on_this_grid(file))
+    NavierStokes::read_state(file);
+  else
+    start_interpolated_from(file);
   time_ = 0;
   steps_ = 0;
 }

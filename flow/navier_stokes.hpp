@@ -123,9 +123,11 @@ class NavierStokes {
   // grid is not this one.
   virtual void write_state(Hdf5Writer& h5) const;
   virtual void read_state(const std::filesystem::path& file);
-  // A warm start: the velocity and pressure of another run's checkpoint on the same grid, with the
-  // clock at zero so that the first step starts the time scheme afresh (Euler, then AB2). Only the
-  // flow's state: a solver's own (the IBM body's) starts from this case.
+  // A warm start: the velocity and pressure of another run's checkpoint, with the clock at zero so
+  // that the first step starts the time scheme afresh (Euler, then AB2). On the same grid the
+  // fields are read as they are; on another grid (the same periods) they are interpolated
+  // (flow/interpolated_start.cpp). Only the flow's state: a solver's own (the IBM body's) starts
+  // from this case.
   void start_from(const std::filesystem::path& file);
   // The ghosts of component c (or pressure) beyond non-periodic sides in a local copy of its
   // field: the boundary value of the tangential components, the face value of the normal one,
@@ -189,6 +191,8 @@ class NavierStokes {
 
  private:
   void update_known_next_to(int d, int side);
+  bool checkpoint_on_this_grid(const std::filesystem::path& file) const;
+  void start_interpolated_from(const std::filesystem::path& file);
   void assemble_momentum_matrices();
   void assemble_poisson_matrix();
   void fill_poisson_matrix(const class LocalField* voidage);

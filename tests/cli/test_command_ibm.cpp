@@ -162,7 +162,7 @@ TEST_F(IbmCommand, RestartsACheckpointFromBeforeThePassToleranceWithTheOldPasses
 
 // A warm start from a neighbour's checkpoint (what a sweep does between angles of one Re): the
 // clock restarts at 0 and the drag starts near the neighbour's instead of the impulsive start's
-// spike; a checkpoint on another grid is refused before any output.
+// spike; a checkpoint of a coarser grid starts a finer one as well.
 TEST_F(IbmCommand, InitialFlowStartsFromANeighboursState) {
   const std::string c = write_case(sphere);
   const auto neighbour = dir / "neighbour", warm = dir / "warm", cold = dir / "cold";
@@ -187,12 +187,14 @@ TEST_F(IbmCommand, InitialFlowStartsFromANeighboursState) {
   EXPECT_NEAR(summary(warm)["CD"].get<double>() / settled, 1.0, 0.1);
   EXPECT_GT(summary(cold)["CD"].get<double>() / settled, 1.3);
 
-  const auto other = dir / "other-grid";
-  r = test::run("ibm " + c + " --set grid.lateral=3.0 --initial-flow " +
-                (neighbour / "checkpoint.h5").string() + " -o " + other.string());
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("--initial-flow: "), std::string::npos) << r.output;
-  EXPECT_FALSE(std::filesystem::exists(other));
+  // A finer grid starts from the coarse run's flow interpolated (flow/interpolated_start.cpp):
+  // as near the settled drag as the same grid's warm start (d/h 6 to 8 moves C_D by a few %).
+  const auto finer = dir / "finer-grid";
+  r = test::run("ibm " + c + short_run + " --set grid.cells_per_diameter=8 --initial-flow " +
+                (neighbour / "checkpoint.h5").string() + " -o " + finer.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("flow interpolated from"), std::string::npos) << r.output;
+  EXPECT_NEAR(summary(finer)["CD"].get<double>() / settled, 1.0, 0.1);
 }
 
 // The start's sideways puff (on by default from Re = 200): it breaks the symmetry a shedding

@@ -1,5 +1,6 @@
 shapeflow_test(test_flow_unit LABELS unit RANKS 1 LIBRARIES shapeflow_flow SOURCES
   test_navier_stokes.cpp
+  test_interpolated_start.cpp
   test_convection.cpp
   test_voidage_projection.cpp
   les/test_smagorinsky.cpp
@@ -10,6 +11,7 @@ shapeflow_test(test_flow_unit LABELS unit RANKS 1 LIBRARIES shapeflow_flow SOURC
 
 shapeflow_test(test_flow_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_flow SOURCES
   test_navier_stokes_mpi.cpp
+  test_interpolated_start.cpp
   test_voidage_projection.cpp
   test_channel_statistics.cpp
   test_channel_case.cpp
