@@ -183,14 +183,18 @@ RunTally run_campaign(const Campaign& campaign, const std::filesystem::path& dir
     const Point& p = campaign.points[i];
     const auto pdir = point_dir(dir, p);
     std::filesystem::create_directories(pdir);
+    const PointStart start = start_of(i);
+    const bool resume = start.kind == PointStart::Kind::resume;
+    // A retried failed point starts from rest; its failed run's checkpoint is set aside (not
+    // deleted), so that a retry stopped before its own first checkpoint does not resume from it.
+    if (!resume && std::filesystem::exists(pdir / "checkpoint.h5"))
+      std::filesystem::rename(pdir / "checkpoint.h5", pdir / "checkpoint.failed.h5");
     std::error_code ec;
     std::filesystem::remove(pdir / "failed.json", ec);
     write_text_atomically(
         pdir / "point.json",
         nlohmann::json{{"name", p.name}, {"case_hash", p.case_hash}}.dump() + "\n");
-    const PointStart start = start_of(i);
     const auto command = point_command(campaign, dir, p, options, start);
-    const bool resume = start.kind == PointStart::Kind::resume;
     const pid_t pid = spawn(command, pdir / "log.txt", resume);
     mark_running(dir, p, pid);
     status[i] = PointStatus::running;

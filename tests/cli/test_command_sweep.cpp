@@ -118,6 +118,16 @@ TEST_F(SweepCommand, RunsResumesRecordsFailuresAndCollects) {
   EXPECT_NE(r.output.find("started re50_phi0"), std::string::npos) << r.output;
   EXPECT_NE(read(out / "points/re50_phi0/log.txt").find("[rank 0]"), std::string::npos);
 
+  // A retried failed point starts from rest: a checkpoint its failed run left is set aside, so
+  // that a retry stopped before its own first checkpoint is not resumed from the failed run's.
+  const auto failed_dir = out / "points/rotation_re4_transverse";
+  std::ofstream(failed_dir / "checkpoint.h5") << "the failed run's checkpoint";
+  r = test::run("sweep " + c + " -o " + out.string() + " --retry-failed");
+  EXPECT_EQ(r.exit_code, 3) << r.output;  // it fails again, for the same cause
+  EXPECT_NE(r.output.find("started rotation_re4_transverse\n"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(failed_dir / "checkpoint.h5"));
+  EXPECT_EQ(read(failed_dir / "checkpoint.failed.h5"), "the failed run's checkpoint");
+
   // The pipeline's next stage reads the results: four points fit a tabulated table.
   r = test::run("fit " + (out / "results.h5").string() + " -o " + (out / "table.h5").string() +
                 " --tabulated --include-unconverged");
