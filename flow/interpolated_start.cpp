@@ -1,8 +1,8 @@
-// A warm start from a checkpoint of another grid (docs/ibm.md, "warm start"): each unknown of
-// this grid takes the trilinear interpolant of the checkpoint's field at its own node, so that a
-// finer grid of a grid study starts from the coarser run's converged flow instead of from rest.
-// The interpolant is second-order accurate (tests/flow/test_interpolated_start.cpp); the first
-// projection removes the divergence it leaves on the new grid.
+// A warm start from a checkpoint of another grid (docs/flow.md, "Starting from another grid"):
+// each unknown of this grid takes the trilinear interpolant of the checkpoint's field at its own
+// node, so that a finer grid of a grid study starts from the coarser run's converged flow instead
+// of from rest. The interpolant is second-order accurate (tests/flow/test_interpolated_start.cpp);
+// the first projection removes the divergence it leaves on the new grid.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -22,7 +22,7 @@ namespace shapeflow::flow {
 namespace {
 
 // The checkpoint's cell faces along each direction and whether the direction is periodic
-// (stored by write_state since 2026-12-21).
+// (stored by write_state since 2026-12-22).
 struct CheckpointAxes {
   std::array<std::vector<double>, 3> faces;
   std::array<bool, 3> periodic{};
@@ -129,7 +129,7 @@ void NavierStokes::start_interpolated_from(const std::filesystem::path& file) {
     throw InputError(fmt::format(
         "{}: the checkpoint's grid has {:.0f} x {:.0f} x {:.0f} cells, this case's {} x {} x {}, "
         "and the file predates the cell faces that an interpolation needs (written since "
-        "2026-12-21)",
+        "2026-12-22)",
         file.string(), read_hdf5_attribute(file, "cells_0"), read_hdf5_attribute(file, "cells_1"),
         read_hdf5_attribute(file, "cells_2"), grid_.cells(0), grid_.cells(1), grid_.cells(2)));
   const CheckpointAxes axes = read_axes(file);
