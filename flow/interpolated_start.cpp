@@ -21,23 +21,21 @@ namespace shapeflow::flow {
 
 namespace {
 
-// The checkpoint's cell faces along each direction and whether the direction is periodic
-// (stored by write_state since 2026-12-22).
-struct CheckpointAxes {
-  std::array<std::vector<double>, 3> faces;
-  std::array<bool, 3> periodic{};
-  int cells(int d) const { return int(faces[d].size()) - 1; }
-  double period(int d) const { return faces[d].back() - faces[d].front(); }
-};
+// The checkpoint's grid, one Axis per direction from its stored faces and periodicity (written
+// by write_state since 2026-12-22).
+using CheckpointAxes = std::array<Axis, 3>;
 
 CheckpointAxes read_axes(const std::filesystem::path& file) {
   CheckpointAxes axes;
   for (int d = 0; d < 3; ++d) {
-    axes.faces[d] = read_hdf5_dataset(file, "/faces_" + std::to_string(d)).values;
-    axes.periodic[d] = read_hdf5_attribute(file, "periodic_" + std::to_string(d)) != 0;
-    if (axes.faces[d].size() < 2 || !std::is_sorted(axes.faces[d].begin(), axes.faces[d].end()))
+    std::vector<double> faces = read_hdf5_dataset(file, "/faces_" + std::to_string(d)).values;
+    const bool periodic = read_hdf5_attribute(file, "periodic_" + std::to_string(d)) != 0;
+    try {
+      axes[d] = Axis(std::move(faces), periodic);
+    } catch (const Error& e) {
       throw InputError(
-          fmt::format("{}: its faces along {} are not increasing", file.string(), "xyz"[d]));
+          fmt::format("{}: its faces along {}: {}", file.string(), "xyz"[d], e.what()));
+    }
   }
   return axes;
 }
@@ -73,19 +71,19 @@ class CheckpointField {
                   const CheckpointAxes& axes, int c)
       : axes_(axes), values_(read_hdf5_dataset(file, name).values) {
     for (int d = 0; d < 3; ++d) {
-      const std::vector<double>& f = axes.faces[d];
-      for (int i = 0; i < axes.cells(d); ++i)
-        nodes_[d].push_back(c == d ? f[i] : 0.5 * (f[i] + f[i + 1]));
+      for (int i = 0; i < axes[d].cells(); ++i)
+        nodes_[d].push_back(c == d ? axes[d].face(i) : axes[d].centre(i));
     }
-    if (values_.size() != std::size_t(axes.cells(0)) * axes.cells(1) * axes.cells(2))
+    if (values_.size() != std::size_t(axes[0].cells()) * axes[1].cells() * axes[2].cells())
       throw InputError(fmt::format("{}: {} holds {} values, its faces {} x {} x {} cells",
-                                   file.string(), name, values_.size(), axes.cells(0),
-                                   axes.cells(1), axes.cells(2)));
+                                   file.string(), name, values_.size(), axes[0].cells(),
+                                   axes[1].cells(), axes[2].cells()));
   }
 
   double at(const Vec3& x) const {
     std::array<Bracket, 3> b;
-    for (int d = 0; d < 3; ++d) b[d] = bracket(nodes_[d], axes_.periodic[d], axes_.period(d), x(d));
+    for (int d = 0; d < 3; ++d)
+      b[d] = bracket(nodes_[d], axes_[d].periodic(), axes_[d].length(), x(d));
     double value = 0;
     for (int corner = 0; corner < 8; ++corner) {
       std::array<int, 3> index{};
@@ -96,9 +94,9 @@ class CheckpointField {
         weight *= upper ? b[d].weight : 1 - b[d].weight;
       }
       if (weight != 0)
-        value +=
-            weight * values_[(std::size_t(index[2]) * axes_.cells(1) + index[1]) * axes_.cells(0) +
-                             index[0]];
+        value += weight *
+                 values_[(std::size_t(index[2]) * axes_[1].cells() + index[1]) * axes_[0].cells() +
+                         index[0]];
     }
     return value;
   }
@@ -117,10 +115,10 @@ bool NavierStokes::checkpoint_on_this_grid(const std::filesystem::path& file) co
     same &= std::lround(read_hdf5_attribute(file, "cells_" + std::to_string(d))) == grid_.cells(d);
   if (!same || !hdf5_has_object(file, "/faces_0")) return same;
   const CheckpointAxes axes = read_axes(file);
-  for (int d = 0; d < 3; ++d) same &= axes.cells(d) == grid_.cells(d);
+  for (int d = 0; d < 3; ++d) same &= axes[d].cells() == grid_.cells(d);
   for (int d = 0; d < 3 && same; ++d)
     for (int i = 0; i <= grid_.cells(d); ++i)
-      same &= std::abs(axes.faces[d][i] - grid_.axis(d).face(i)) <= 1e-12 * grid_.axis(d).length();
+      same &= std::abs(axes[d].face(i) - grid_.axis(d).face(i)) <= 1e-12 * grid_.axis(d).length();
   return same;
 }
 
@@ -134,16 +132,16 @@ void NavierStokes::start_interpolated_from(const std::filesystem::path& file) {
         read_hdf5_attribute(file, "cells_2"), grid_.cells(0), grid_.cells(1), grid_.cells(2)));
   const CheckpointAxes axes = read_axes(file);
   for (int d = 0; d < 3; ++d) {
-    if (axes.periodic[d] != grid_.periodic(d))
+    if (axes[d].periodic() != grid_.periodic(d))
       throw InputError(
           fmt::format("{}: the checkpoint's grid is {}periodic along {}, this case's "
                       "is {}",
-                      file.string(), axes.periodic[d] ? "" : "not ", "xyz"[d],
+                      file.string(), axes[d].periodic() ? "" : "not ", "xyz"[d],
                       grid_.periodic(d) ? "periodic" : "not"));
     if (grid_.periodic(d) &&
-        std::abs(axes.period(d) - grid_.axis(d).length()) > 1e-12 * grid_.axis(d).length())
+        std::abs(axes[d].length() - grid_.axis(d).length()) > 1e-12 * grid_.axis(d).length())
       throw InputError(fmt::format("{}: the checkpoint's period along {} is {:g}, this case's {:g}",
-                                   file.string(), "xyz"[d], axes.period(d),
+                                   file.string(), "xyz"[d], axes[d].length(),
                                    grid_.axis(d).length()));
   }
   for (int c = 0; c < 3; ++c) {
@@ -178,7 +176,7 @@ void NavierStokes::start_interpolated_from(const std::filesystem::path& file) {
   for (int c = 0; c < 3; ++c) PETSC_CHECK(VecSet(convection_old_[c], 0.0));
   PETSC_CHECK(VecSet(phi_, 0.0));
   spdlog::info("flow interpolated from {} x {} x {} cells to this grid's {} x {} x {}",
-               axes.cells(0), axes.cells(1), axes.cells(2), grid_.cells(0), grid_.cells(1),
+               axes[0].cells(), axes[1].cells(), axes[2].cells(), grid_.cells(0), grid_.cells(1),
                grid_.cells(2));
 }
 
