@@ -172,6 +172,9 @@ int run_ibm(const IbmOptions& ibm_options) {
       std::max({grid.axis(0).largest_growth(), grid.axis(1).largest_growth(),
                 grid.axis(2).largest_growth()}),
       solver.body().size(), solver.settings().time_step);
+  spdlog::info(
+      "set up in {:.1f} s (the grid, the solvers{}), stepping", clock.since_restart(),
+      ibm_options.restart.empty() && ibm_options.initial_flow.empty() ? "" : " and the state read");
 
   // The history up to the checkpoint, from the checkpoint's own folder, read before the output's
   // partial file (the same one when the run resumes in place) is opened for writing.

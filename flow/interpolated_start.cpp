@@ -4,6 +4,7 @@
 // of from rest. The interpolant is second-order accurate (tests/flow/test_interpolated_start.cpp);
 // the first projection removes the divergence it leaves on the new grid.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -123,6 +124,7 @@ bool NavierStokes::checkpoint_on_this_grid(const std::filesystem::path& file) co
 }
 
 void NavierStokes::start_interpolated_from(const std::filesystem::path& file) {
+  const auto started = std::chrono::steady_clock::now();
   if (!hdf5_has_object(file, "/faces_0"))
     throw InputError(fmt::format(
         "{}: the checkpoint's grid has {:.0f} x {:.0f} x {:.0f} cells, this case's {} x {} x {}, "
@@ -175,9 +177,10 @@ void NavierStokes::start_interpolated_from(const std::filesystem::path& file) {
   set_pressure([&](const Vec3& x) { return p.at(x); });
   for (int c = 0; c < 3; ++c) PETSC_CHECK(VecSet(convection_old_[c], 0.0));
   PETSC_CHECK(VecSet(phi_, 0.0));
-  spdlog::info("flow interpolated from {} x {} x {} cells to this grid's {} x {} x {}",
+  spdlog::info("flow interpolated from {} x {} x {} cells to this grid's {} x {} x {} in {:.1f} s",
                axes[0].cells(), axes[1].cells(), axes[2].cells(), grid_.cells(0), grid_.cells(1),
-               grid_.cells(2));
+               grid_.cells(2),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
 }
 
 }  // namespace shapeflow::flow
