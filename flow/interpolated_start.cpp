@@ -159,19 +159,9 @@ void NavierStokes::start_interpolated_from(const std::filesystem::path& file) {
     }
     // An outflow side evolves with the flow: it starts from the checkpoint's flow there (the end
     // value of the interpolant, the last face inside), the others keep their prescribed values.
-    for (int side = 0; side < 2 && !grid_.periodic(c); ++side) {
-      if (grid_.boundaries().side[c][side].kind != BoundaryKind::outflow) continue;
-      SideValues& v = side_normal_[c][side];
-      const int e1 = (c + 1) % 3, e2 = (c + 2) % 3;
-      for (int a = v.begin[0]; a < v.begin[0] + v.size[0]; ++a)
-        for (int b = v.begin[1]; b < v.begin[1] + v.size[1]; ++b) {
-          std::array<int, 3> at{};
-          at[c] = side == 0 ? 0 : grid_.cells(c);
-          at[e1] = a;
-          at[e2] = b;
-          v.at(a, b) = source.at(grid_.position(c, at[0], at[1], at[2]));
-        }
-    }
+    for (int side = 0; side < 2 && !grid_.periodic(c); ++side)
+      if (grid_.boundaries().side[c][side].kind == BoundaryKind::outflow)
+        set_side_normal(c, side, [&](const Vec3& x) { return source.at(x); });
   }
   const CheckpointField p(file, "/pressure", axes, pressure);
   set_pressure([&](const Vec3& x) { return p.at(x); });

@@ -126,15 +126,8 @@ NavierStokes::NavierStokes(const StaggeredGrid& grid, const FlowSettings& settin
       v.begin = {g.begin[e1], g.begin[e2]};
       v.size = {g.size(e1), g.size(e2)};
       v.values.resize(std::size_t(v.size[0]) * v.size[1]);
-      for (int a = v.begin[0]; a < v.begin[0] + v.size[0]; ++a)
-        for (int b = v.begin[1]; b < v.begin[1] + v.size[1]; ++b) {
-          std::array<int, 3> at{};
-          at[d] = side == 0 ? 0 : grid_.cells(d);
-          at[e1] = a;
-          at[e2] = b;
-          v.at(a, b) =
-              grid_.boundaries().normal_velocity(d, side, grid_.position(d, at[0], at[1], at[2]));
-        }
+      set_side_normal(
+          d, side, [&](const Vec3& x) { return grid_.boundaries().normal_velocity(d, side, x); });
       has_outflow_ |= grid_.boundaries().side[d][side].kind == BoundaryKind::outflow;
     }
   }
@@ -146,6 +139,20 @@ NavierStokes::NavierStokes(const StaggeredGrid& grid, const FlowSettings& settin
         "number dt nu sum 1/h^2 is {:.3g}, AB2 allows 0.25; use a time step of at most {:.4g} or "
         "the Crank-Nicolson viscous term",
         settings_.time_step, viscous_number(), settings_.time_step * 0.25 / viscous_number()));
+}
+
+void NavierStokes::set_side_normal(int d, int side,
+                                   const std::function<double(const Vec3&)>& value) {
+  SideValues& v = side_normal_[d][side];
+  const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+  for (int a = v.begin[0]; a < v.begin[0] + v.size[0]; ++a)
+    for (int b = v.begin[1]; b < v.begin[1] + v.size[1]; ++b) {
+      std::array<int, 3> at{};
+      at[d] = side == 0 ? 0 : grid_.cells(d);
+      at[e1] = a;
+      at[e2] = b;
+      v.at(a, b) = value(grid_.position(d, at[0], at[1], at[2]));
+    }
 }
 
 void NavierStokes::fill_boundary_ghosts(int c, LocalField& field) const {

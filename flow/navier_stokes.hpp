@@ -191,6 +191,8 @@ class NavierStokes {
 
  private:
   void update_known_next_to(int d, int side);
+  // Sets the normal velocity on side `side` of direction d to value(x) at each of its faces.
+  void set_side_normal(int d, int side, const std::function<double(const Vec3&)>& value);
   bool checkpoint_on_this_grid(const std::filesystem::path& file) const;
   void start_interpolated_from(const std::filesystem::path& file);
   void assemble_momentum_matrices();
