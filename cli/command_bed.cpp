@@ -167,11 +167,12 @@ int run_bed(const BedOptions& options) {
   const double weight = bed_weight_per_area(dem, bed, -gravity.z());
   spdlog::info(
       "bed {:.4g} x {:.4g} x {:.4g} m, {} x {} x {} = {} cells, inflow {:g} m/s; {} particles "
-      "({:.4g} Pa of weight over the distributor), {} coupling, voidage law {}, kernel b = "
-      "{:.3g} m; dt = {:.4g} s with {} DEM sub-steps ({}); upwinding {:g}",
+      "({:.4g} Pa of weight over the distributor), {} coupling (model {}), voidage law {}, "
+      "kernel b = {:.3g} m; dt = {:.4g} s with {} DEM sub-steps ({}); upwinding {:g}",
       grid.axis(0).length(), grid.axis(1).length(), grid.axis(2).length(), grid.cells(0),
       grid.cells(1), grid.cells(2), grid.cell_count(), bed.inflow_velocity,
-      dem.energies().particles, weight, c.string("coupling.mode"), c.string("coupling.voidage_law"),
+      dem.energies().particles, weight, c.string("coupling.mode"),
+      c.string("coupling.volume_averaged_model"), c.string("coupling.voidage_law"),
       bed.kernel_half_width, dt, coupler.sub_steps(),
       particles.dem.steps_per_contact < 1e100
           ? fmt::format("a contact in {:.0f}", particles.dem.steps_per_contact)
