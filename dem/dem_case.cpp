@@ -91,7 +91,13 @@ void declare_dem_keys(Schema& s, const CaseFile& file, bool embedded) {
 
   s.string("domain.wall_material")
       .by_default(std::string(""))
-      .describe("material of the domain walls (default: the first material)");
+      .describe("material of the domain walls (default: the first material by name)");
+  for (const char axis : {'x', 'y', 'z'})
+    s.string(fmt::format("domain.wall_material_{}", axis))
+        .by_default(std::string(""))
+        .describe(fmt::format(
+            "material of the two domain walls normal to {} (default: domain.wall_material){}", axis,
+            axis == 'y' ? "; a quasi-2D bed's front and back plates" : ""));
   if (!embedded) {
     s.real_list("domain.lower").with_unit("m").describe("lower corner of the domain");
     s.real_list("domain.upper").with_unit("m").describe("upper corner of the domain");
@@ -243,6 +249,10 @@ DemRun build_dem(const Case& c, const CaseFile& file,
     const int material =
         c.string("domain.wall_material").empty() ? 0 : material_index("domain.wall_material");
     walls = box_walls(domain.lower, domain.upper, domain.periodic, material);
+    for (Wall& wall : walls) {  // box walls are named x_lower, ..., z_upper
+      const std::string key = fmt::format("domain.wall_material_{}", wall.name[0]);
+      if (!c.string(key).empty()) wall.material = material_index(key);
+    }
   }
   for (const auto& w : file.instances("walls")) {
     const std::string p = "walls." + w + ".";

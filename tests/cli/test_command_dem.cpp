@@ -2,6 +2,9 @@
 // before any output, and a settled bed has the packing of a random loose packing.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -269,6 +272,61 @@ TEST_F(DemCommand, RefusesAnUnknownMaterialAndABadPoissonRatio) {
             std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+// A sphere on the plane y = 0 tilted 30 degrees by gravity: on a frictionless plane it slides at
+// g sin(theta); with friction above 2/7 tan(theta) it rolls without slipping at 5/7 g sin(theta)
+// (a solid sphere, I = 2/5 m r^2: Goldstein, Classical Mechanics, section 1.6). So the walls
+// normal to y take domain.wall_material_y, and the others keep the first material.
+TEST_F(DemCommand, TheWallsNormalToYTakeTheirOwnMaterial) {
+  const double theta = pi / 6, g = 9.81, t = 0.02, radius = 2e-3;
+  std::ofstream(dir / "start.csv") << "0.005,0.002,0.005\n";
+  const std::string incline = fmt::format(R"(
+[dem]
+time_step = 1e-5
+end_time = {}
+gravity = [{}, {}, 0.0]
+
+[domain]
+lower = [0.0, 0.0, 0.0]
+upper = [0.03, 0.01, 0.01]
+wall_material = "soft"  # not the default: that is the first by name, smooth
+
+[materials.soft]
+youngs_modulus = 5.0e6
+poisson_ratio = 0.45
+restitution = 0.3
+friction = 0.5
+
+[materials.smooth]
+youngs_modulus = 5.0e6
+poisson_ratio = 0.45
+restitution = 0.3
+friction = 0.0
+
+[types.ball]
+shape = {{ kind = "sphere", d_eq = {} }}
+material = "soft"
+density = 2500.0
+placement = "file"
+file = "start.csv"
+)",
+                                          t, g * std::sin(theta), -g * std::cos(theta), 2 * radius);
+  const std::string c = write_case(incline);
+  const auto sliding = dir / "sliding", rolling = dir / "rolling";
+  auto r = test::run("dem " + c + " --set domain.wall_material_y=smooth -o " + sliding.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = test::run("dem " + c + " -o " + rolling.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto speed = [](const std::filesystem::path& out) {
+    return read_hdf5_dataset(out / "checkpoint.h5", "/particles/velocity").values.at(0);
+  };
+  const double down_slope = g * std::sin(theta) * t;
+  // Frictionless: the wall's force is normal to the slope, so the slope's speed is exact.
+  EXPECT_NEAR(speed(sliding), down_slope, 1e-9 * down_slope);
+  // Rolling: the start slips while the contact takes up the normal load, and the tangential
+  // spring oscillates about the rolling speed (0.07% off at 20 ms, measured).
+  EXPECT_NEAR(speed(rolling), 5.0 / 7.0 * down_slope, 0.005 * 5.0 / 7.0 * down_slope);
 }
 
 // A poured bed of frictional monodisperse spheres settles to a random packing between the loose
