@@ -275,9 +275,10 @@ TEST_F(DemCommand, RefusesAnUnknownMaterialAndABadPoissonRatio) {
 }
 
 // A sphere on the plane y = 0 tilted 30 degrees by gravity: on a frictionless plane it slides at
-// g sin(theta); with friction above 2/7 tan(theta) it rolls without slipping at 5/7 g sin(theta)
-// (a solid sphere, I = 2/5 m r^2: Goldstein, Classical Mechanics, section 1.6). So the walls
-// normal to y take domain.wall_material_y, and the others keep the first material.
+// g sin(theta); with friction above 2/7 tan(theta) it rolls without slipping at
+// g sin(theta) / (1 + I / (m r^2)) = 5/7 g sin(theta) for a solid sphere (Kleppner & Kolenkow,
+// An Introduction to Mechanics, ch. 7). So the walls normal to y take domain.wall_material_y,
+// and without it domain.wall_material.
 TEST_F(DemCommand, TheWallsNormalToYTakeTheirOwnMaterial) {
   const double theta = pi / 6, g = 9.81, t = 0.02, radius = 2e-3;
   std::ofstream(dir / "start.csv") << "0.005,0.002,0.005\n";
