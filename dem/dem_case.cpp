@@ -248,11 +248,12 @@ DemRun build_dem(const Case& c, const CaseFile& file,
   if (embedding || c.boolean("domain.walls")) {
     const int material =
         c.string("domain.wall_material").empty() ? 0 : material_index("domain.wall_material");
-    walls = box_walls(domain.lower, domain.upper, domain.periodic, material);
-    for (Wall& wall : walls) {  // box walls are named x_lower, ..., z_upper
-      const std::string key = fmt::format("domain.wall_material_{}", wall.name[0]);
-      if (!c.string(key).empty()) wall.material = material_index(key);
+    std::array<int, 3> materials{material, material, material};
+    for (int d = 0; d < 3; ++d) {
+      const std::string key = fmt::format("domain.wall_material_{}", "xyz"[d]);
+      if (!c.string(key).empty()) materials[d] = material_index(key);
     }
+    walls = box_walls(domain.lower, domain.upper, domain.periodic, materials);
   }
   for (const auto& w : file.instances("walls")) {
     const std::string p = "walls." + w + ".";

@@ -38,7 +38,13 @@ Wall make_rectangle(std::string name, const Vec3& centre, const Vec3& normal, co
                     double extent_u, double extent_v, int material);
 
 // The six inward-facing walls of the box [lower, upper]; directions that are periodic get none.
+// The two walls normal to direction d are of materials[d].
 std::vector<Wall> box_walls(const Vec3& lower, const Vec3& upper,
-                            const std::array<bool, 3>& periodic, int material);
+                            const std::array<bool, 3>& periodic,
+                            const std::array<int, 3>& materials);
+inline std::vector<Wall> box_walls(const Vec3& lower, const Vec3& upper,
+                                   const std::array<bool, 3>& periodic, int material) {
+  return box_walls(lower, upper, periodic, {material, material, material});
+}
 
 }  // namespace shapeflow::dem
