@@ -175,6 +175,10 @@ void write_checkpoint(const std::filesystem::path& path, DemSystem& system,
                 rows(first ? state.wall_points.size() : 0, 3,
                      [&](std::size_t i, auto& o) { push(o, state.wall_points[i]); }),
                 3);
+  h5.write_rows("/walls/impulse",
+                rows(first ? state.wall_impulses.size() : 0, 3,
+                     [&](std::size_t i, auto& o) { push(o, state.wall_impulses[i]); }),
+                3);
   auto history_row = [](const ContactHistory& h, std::vector<double>& o) {
     o.insert(o.end(),
              {h.tangential_force[0], h.tangential_force[1], h.tangential_force[2], h.max_overlap});
@@ -235,6 +239,11 @@ void read_checkpoint(const std::filesystem::path& path, DemSystem& system) {
   const auto points = read("/walls/point"), wall_history = read("/walls/history");
   for (std::size_t i = 0; i + 2 < points.size(); i += 3)
     state.wall_points.push_back({points[i], points[i + 1], points[i + 2]});
+  if (hdf5_has_object(path, "/walls/impulse")) {  // earlier checkpoints did not keep them
+    const auto impulse = read("/walls/impulse");
+    for (std::size_t i = 0; i + 2 < impulse.size(); i += 3)
+      state.wall_impulses.push_back({impulse[i], impulse[i + 1], impulse[i + 2]});
+  }
   auto history = [](const std::vector<double>& h, std::size_t i) {
     ContactHistory c;
     c.tangential_force[0] = h[4 * i];

@@ -239,7 +239,7 @@ void DemSystem::contact(const Law& law, NeighbourPair& pair, Tally& tally) {
 }
 
 template <class Law>
-void DemSystem::wall_contact(const Law& law, int a, const Wall& wall, ContactHistory& history,
+Vec3 DemSystem::wall_contact(const Law& law, int a, const Wall& wall, ContactHistory& history,
                              std::uint8_t& active, Tally& tally) {
   double distance;
   Vec3 n;
@@ -251,7 +251,7 @@ void DemSystem::wall_contact(const Law& law, int a, const Wall& wall, ContactHis
       history = ContactHistory{};
       active = 0;
     }
-    return;
+    return Vec3::Zero();
   }
   active = 1;
   const int i = subs_.owner[a];
@@ -276,9 +276,11 @@ void DemSystem::wall_contact(const Law& law, int a, const Wall& wall, ContactHis
   const Vec3 ft =
       mindlin_tangential_force(mindlin_stiffness(pp.effective_shear, s), pp.friction, n,
                                v_rel + s.overlap_rate * n, fn, settings_.time_step, history);
-  apply(i, fn * n + ft, arm);
+  const Vec3 f = fn * n + ft;
+  apply(i, f, arm);
   tally.elastic += 0.4 * fn * overlap;
   tally.contacts += 2;
+  return f;
 }
 
 // Particles in the order of the cells they lie in (z, then y, then x), so that the two particles of
@@ -475,10 +477,14 @@ void DemSystem::rebuild_wall_list() {
 template <class Law>
 void DemSystem::wall_contacts(const Law& law, Tally& tally) {
   const std::size_t nw = walls_.size();
+  wall_impulse_.resize(nw, Vec3::Zero());
+  const double dt = settings_.time_step;
   for (const auto& [a, w] : near_wall_) {
     const std::size_t k = std::size_t(a) * nw + std::size_t(w);
     if (walls_[w].present(time_)) {
-      wall_contact(law, a, walls_[w], wall_history_[k], wall_active_[k], tally);
+      // The force acts over the step that follows (symplectic Euler): its impulse is f dt.
+      wall_impulse_[w] +=
+          dt * wall_contact(law, a, walls_[w], wall_history_[k], wall_active_[k], tally);
     } else if (wall_active_[k]) {  // the wall was taken away: its contacts end
       wall_history_[k] = ContactHistory{};
       wall_active_[k] = 0;
@@ -514,11 +520,16 @@ void DemSystem::integrate() {
       particles.omega_body[p] = s.omega_body;
     }
     if (settings_.hard_walls)
-      for (const Wall& w : walls_)
-        if (w.present(time_))
-          rebound_from(w, t, pair(t.material, w.material).restitution,
-                       {particles.position[p], particles.velocity[p], particles.orientation[p],
-                        particles.omega_body[p]});
+      for (std::size_t w = 0; w < walls_.size(); ++w) {
+        if (!walls_[w].present(time_)) continue;
+        const Vec3 before = particles.velocity[p];
+        if (rebound_from(walls_[w], t, pair(t.material, walls_[w].material).restitution,
+                         {particles.position[p], particles.velocity[p], particles.orientation[p],
+                          particles.omega_body[p]})) {
+          wall_impulse_.resize(walls_.size(), Vec3::Zero());
+          wall_impulse_[w] += t.mass * (particles.velocity[p] - before);
+        }
+      }
     all_inside &= inside(particles.position[p], type);
   }
   if (!all_inside)
@@ -547,9 +558,11 @@ void DemSystem::step() {
 }
 
 DemSystem::State DemSystem::checkpoint() {
-  State s{time_, steps_, {}, keyed_wall_histories(), neighbours_.active_histories(), hard_.total()};
+  State s{time_,         steps_, {}, keyed_wall_histories(), neighbours_.active_histories(),
+          hard_.total(), {}};
   MPI_Allreduce(MPI_IN_PLACE, &s.hard_collisions, 1, MPI_DOUBLE, MPI_SUM, decomposition_.comm());
   for (const auto& w : walls_) s.wall_points.push_back(w.point);
+  s.wall_impulses = wall_impulses_over_ranks();
   // The next step rebuilds without ghosts first: the sub-spheres change, and the wall histories
   // wait by key for the rebuild, as after a restart.
   restored_wall_history_ = s.wall_history;
@@ -576,6 +589,10 @@ void DemSystem::restore(const State& s) {
   int rank;
   MPI_Comm_rank(decomposition_.comm(), &rank);
   hard_.restore_total(rank == 0 ? s.hard_collisions : 0);  // each rank counts its share on
+  wall_impulse_.assign(walls_.size(), Vec3::Zero());
+  if (rank == 0)
+    for (std::size_t w = 0; w < walls_.size() && w < s.wall_impulses.size(); ++w)
+      wall_impulse_[w] = s.wall_impulses[w];
 }
 
 }  // namespace shapeflow::dem

@@ -79,6 +79,11 @@ class DemSystem {
   void step();
 
   Energies energies() const;  // collective
+  // The momentum each wall has given the particles since the last call (or the start, or the
+  // restart): the time integral of its contact forces plus its hard rebounds' impulses, by wall as
+  // in walls(); starts the next interval from zero. Over the interval's length, the wall's mean
+  // force on the particles. Collective.
+  std::vector<Vec3> take_wall_impulses();
   // The particle with the largest kinetic energy over all ranks (where an instability shows
   // first). Collective.
   struct Located {
@@ -98,7 +103,8 @@ class DemSystem {
     std::vector<Vec3> wall_points;
     std::vector<KeyedWallHistory> wall_history;
     std::vector<NeighbourList::KeyedHistory> pair_history;
-    double hard_collisions = 0;  // the run's, over all ranks (a restart gives them to rank 0)
+    double hard_collisions = 0;       // the run's, over all ranks (a restart gives them to rank 0)
+    std::vector<Vec3> wall_impulses;  // not yet taken (take_wall_impulses), the same
   };
   State checkpoint();  // collective
   void restore(const State& state);
@@ -131,6 +137,7 @@ class DemSystem {
   std::vector<KeyedWallHistory> keyed_wall_histories() const;
   void apply_wall_histories(const std::vector<KeyedWallHistory>& histories);
   bool any_rank(bool flag);
+  std::vector<Vec3> wall_impulses_over_ranks() const;  // collective
   void compute_forces();
   void integrate();
   struct Tally {  // summed in registers over the contact loop
@@ -144,8 +151,9 @@ class DemSystem {
   void rebuild_wall_list();
   template <class Law>
   void wall_contacts(const Law& law, Tally& tally);
+  // Returns the force the wall applied (zero out of contact).
   template <class Law>
-  void wall_contact(const Law& law, int a, const Wall& wall, ContactHistory& history,
+  Vec3 wall_contact(const Law& law, int a, const Wall& wall, ContactHistory& history,
                     std::uint8_t& active, Tally& tally);
   void apply(int p, const Vec3& force, const Vec3& arm);
   bool hard_particles() const {
@@ -190,6 +198,7 @@ class DemSystem {
   std::vector<NearWall> near_wall_;   // built with the neighbour list
   std::vector<Vec3> wall_reference_;  // the walls' points when it was built
   HardCollisions hard_;
+  std::vector<Vec3> wall_impulse_;  // [wall], given to this rank's particles
   double elastic_ = 0;
   double time_ = 0;
   long steps_ = 0;

@@ -1,6 +1,6 @@
-// The DEM system's diagnostics: its energies and momenta, the particle that carries the most
-// energy (where a run that goes unstable names the place), and the contact and Rayleigh time
-// scales against the time step that the stability checks use.
+// The DEM system's diagnostics: its energies and momenta, the walls' impulses, the particle that
+// carries the most energy (where a run that goes unstable names the place), and the contact and
+// Rayleigh time scales against the time step that the stability checks use.
 #include <mpi.h>
 #include <algorithm>
 #include <cmath>
@@ -49,6 +49,25 @@ Energies DemSystem::energies() const {
   }
   e.contacts /= 2;
   return e;
+}
+
+std::vector<Vec3> DemSystem::take_wall_impulses() {
+  std::vector<Vec3> impulses = wall_impulses_over_ranks();
+  wall_impulse_.assign(walls_.size(), Vec3::Zero());
+  return impulses;
+}
+
+std::vector<Vec3> DemSystem::wall_impulses_over_ranks() const {
+  std::vector<double> sums(3 * walls_.size(), 0.0);
+  for (std::size_t w = 0; w < std::min(walls_.size(), wall_impulse_.size()); ++w)
+    for (int k = 0; k < 3; ++k) sums[3 * w + std::size_t(k)] = wall_impulse_[w](k);
+  if (decomposition_.distributed() && !sums.empty())
+    MPI_Allreduce(MPI_IN_PLACE, sums.data(), int(sums.size()), MPI_DOUBLE, MPI_SUM,
+                  decomposition_.comm());
+  std::vector<Vec3> impulses(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    impulses[w] = Vec3(sums[3 * w], sums[3 * w + 1], sums[3 * w + 2]);
+  return impulses;
 }
 
 DemSystem::Located DemSystem::most_energetic_particle() const {
