@@ -14,6 +14,11 @@ namespace shapeflow {
 
 namespace {
 
+// "case.toml:12: shape.d_eq", or "--set shape.d_eq" alone: the option names the key already.
+std::string located(const std::string& where, const std::string& key) {
+  return where == "--set " + key ? where : where + ": " + key;
+}
+
 std::string describe_node(const toml::node& n) {
   if (n.is_string()) return fmt::format("the string \"{}\"", n.value_or<std::string>(""));
   if (n.is_table()) return "a table";
@@ -161,13 +166,13 @@ std::string CaseFile::where(const std::string& key) const {
 }
 
 void CaseFile::fail(const std::string& key, const std::string& message) const {
-  throw InputError(fmt::format("{}: {}: {}", where(key), key, message));
+  throw InputError(fmt::format("{}: {}", located(where(key), key), message));
 }
 
 Case CaseFile::validate(const Schema& schema) const {
   std::vector<std::string> problems;
   auto problem = [&](const std::string& key, const std::string& message) {
-    problems.push_back(fmt::format("{}: {}: {}", where(key), key, message));
+    problems.push_back(fmt::format("{}: {}", located(where(key), key), message));
   };
 
   // Unknown keys and sections, with a suggestion for near misses.
@@ -286,7 +291,7 @@ std::string Case::where(const std::string& key) const {
 }
 
 void Case::fail(const std::string& key, const std::string& message) const {
-  throw InputError(fmt::format("{}: {}: {}", where(key), key, message));
+  throw InputError(fmt::format("{}: {}", located(where(key), key), message));
 }
 
 std::filesystem::path Case::resolve_path(const std::string& key) const {

@@ -164,7 +164,7 @@ TEST_F(CaseFileTest, OverridesReplaceAndAddKeys) {
 
 TEST_F(CaseFileTest, BadOverridesNameTheOption) {
   EXPECT_NE(error_of("[shape]\nkind = \"sphere\"\nd_eq = 1\n", {"shape.d_eq=abc"})
-                .find("--set shape.d_eq: shape.d_eq: expected a number, got the string \"abc\""),
+                .find("--set shape.d_eq: expected a number, got the string \"abc\""),
             std::string::npos);
   EXPECT_NE(error_of("[shape]\nkind = \"sphere\"\nd_eq = 1\n", {"shape.d_eq"})
                 .find("expected section.key=value"),
