@@ -1,13 +1,15 @@
 // `shapeflow bed CASE.toml -o DIR`: a fluidized bed (coupling/bed_case.hpp), volume-averaged
 // CFD/DEM with the particles of the case's [types.NAME] blocks (coupling/particle_case.hpp).
-// Writes history.csv (the probe's pressure, the pressure drop, the bed height over time),
-// statistics.h5, voidage_profile.csv and orientation.csv (the time averages), field and particle
-// snapshots, checkpoint.h5 with particles_checkpoint.h5, and summary.json.
+// Writes history.csv (the probe's pressure, the pressure drop, the bed height and the particles'
+// momentum balance over time), statistics.h5, voidage_profile.csv and orientation.csv (the time
+// averages), field and particle snapshots, checkpoint.h5 with particles_checkpoint.h5, and
+// summary.json.
 #include <fmt/format.h>
 #include <mpi.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -21,6 +23,7 @@
 #include "core/runtime/runtime.hpp"
 #include "core/runtime/wall_clock_trigger.hpp"
 #include "coupling/bed_case.hpp"
+#include "coupling/bed_momentum_balance.hpp"
 #include "coupling/bed_statistics.hpp"
 #include "coupling/particle_case.hpp"
 #include "dem/dem_output.hpp"
@@ -63,12 +66,20 @@ void declare_output_keys(Schema& s) {
       .describe("time between field and particle snapshots; 0: only the final ones");
 }
 
-// Mean and spread of the probe's pressure and of the bed height over the statistics' window.
+// Mean and spread of the probe's pressure and of the bed height over the statistics' window, and
+// the means of the particles' momentum balance (lines of histories from before it count none).
 struct WindowSums {
   double n = 0, p = 0, pp = 0, drop = 0, height = 0;
+  double balance_n = 0;
+  coupling::MomentumBalanceReading balance;
   void add(double probe, double pressure_drop, double bed_height) {
     n += 1, p += probe, pp += probe * probe, drop += pressure_drop, height += bed_height;
   }
+  void add(const coupling::MomentumBalanceReading& b) {
+    balance_n += 1, balance.walls += b.walls, balance.acceleration += b.acceleration,
+        balance.gas += b.gas;
+  }
+  double balance_mean(double sum) const { return balance_n > 0 ? sum / balance_n : 0.0; }
   double mean() const { return n > 0 ? p / n : 0.0; }
   double deviation() const {
     return n > 1 ? std::sqrt(std::max(0.0, pp / n - mean() * mean())) : 0.0;
@@ -76,7 +87,8 @@ struct WindowSums {
 };
 
 void write_bed_checkpoint(const std::filesystem::path& dir, const flow::NavierStokes& flow,
-                          const coupling::BedStatistics& statistics, dem::DemSystem& dem,
+                          const coupling::BedStatistics& statistics,
+                          const coupling::BedMomentumBalance& balance, dem::DemSystem& dem,
                           const std::string& case_text, double wall_time) {
   {
     Hdf5Writer h5(dir / "checkpoint.h5", PETSC_COMM_WORLD);
@@ -84,19 +96,21 @@ void write_bed_checkpoint(const std::filesystem::path& dir, const flow::NavierSt
     h5.attribute("wall_time", wall_time);  // the run's so far, over its restarts
     flow.write_state(h5);
     statistics.write_state(h5);
+    balance.write_state(h5);
     h5.close();
   }
   dem::write_checkpoint(dir / "particles_checkpoint.h5", dem, case_text);
 }
 
 void read_bed_checkpoint(const std::filesystem::path& file, flow::NavierStokes& flow,
-                         coupling::BedStatistics& statistics, dem::DemSystem& dem,
-                         const std::string& case_text) {
+                         coupling::BedStatistics& statistics, coupling::BedMomentumBalance& balance,
+                         dem::DemSystem& dem, const std::string& case_text) {
   check_restart_of(file, case_text, {"particles_checkpoint.h5"});
   const auto particle_file = file.parent_path() / "particles_checkpoint.h5";
   flow.read_state(file);
   statistics.read_state(file);
   dem::read_checkpoint(particle_file, dem);
+  balance.read_state(file, dem);
 }
 
 // The particles' weight less their buoyancy, per area of the distributor: the pressure drop a
@@ -151,10 +165,11 @@ int run_bed(const BedOptions& options) {
                                    .model = bed.model});
   coupling::BedStatistics statistics(grid, bed.density, -gravity.z(), c.real("output.probe_height"),
                                      c.real("output.bed_height_fraction"));
+  coupling::BedMomentumBalance balance(dem, grid.axis(0).length() * grid.axis(1).length());
 
   const std::string case_text = c.resolved_toml();
   if (!options.restart.empty()) {
-    read_bed_checkpoint(options.restart, flow, statistics, dem, case_text);
+    read_bed_checkpoint(options.restart, flow, statistics, balance, dem, case_text);
     clock.continue_from(options.restart);
     coupler.update_void_fraction();  // of the restored particles, as at the checkpoint
     spdlog::info("restarted from {} at t = {:.6g} s (step {})", options.restart, flow.time(),
@@ -189,15 +204,24 @@ int run_bed(const BedOptions& options) {
   if (Runtime::rank() == 0) {
     history.open(partial_path(dir / "history.csv"));
     history << "time,probe_pressure,pressure_drop,bed_height,mean_height,courant,"
-               "poisson_iterations,mean_abs_cos_z\n";
+               "poisson_iterations,mean_abs_cos_z,carried_by_walls_x,carried_by_walls_y,"
+               "carried_by_walls_z,particle_acceleration,carried_by_gas\n";
   }
   for (const std::string& line : earlier) {
+    std::vector<double> v;
     std::istringstream row(line);
-    double t, probe, drop, height;
-    char comma;
-    row >> t >> comma >> probe >> comma >> drop >> comma >> height;
+    for (std::string field; std::getline(row, field, ',');) {
+      char* end = nullptr;
+      v.push_back(std::strtod(field.c_str(), &end));
+      if (end == field.c_str())
+        throw InputError(fmt::format("--restart: {}: a line holds '{}', not a number: {}",
+                                     (dir / "history.csv").string(), field, line));
+    }
     if (history.is_open()) history << line << "\n";
-    if (t >= bed.statistics_start) window.add(probe, drop, height);
+    if (v.size() < 4 || v[0] < bed.statistics_start) continue;
+    window.add(v[1], v[2], v[3]);
+    if (v.size() >= 13)
+      window.add({.walls = Vec3(v[8], v[9], v[10]), .acceleration = v[11], .gas = v[12]});
   }
   const long total_steps = std::lround(bed.end_time / dt);
   auto every = [dt](double interval) {
@@ -224,26 +248,31 @@ int run_bed(const BedOptions& options) {
       statistics.accumulate(*coupler.void_fraction(), dem);
     if (n % history_every == 0) {
       last = statistics.read(flow, dem);
+      const coupling::MomentumBalanceReading carried = balance.read(dem, weight);
       const double courant = flow.courant_number();
-      if (n >= statistics_from)
+      if (n >= statistics_from) {
         window.add(last.probe_pressure, last.pressure_drop, last.bed_height);
+        window.add(carried);
+      }
       if (history.is_open())
-        history << fmt::format("{:.10g},{:.10g},{:.10g},{:.8g},{:.10g},{:.4g},{},{:.6f}\n",
-                               flow.time(), last.probe_pressure, last.pressure_drop,
-                               last.bed_height, last.mean_height, courant,
-                               flow.poisson_report().iterations, last.mean_abs_cos_z);
+        history << fmt::format(
+            "{:.10g},{:.10g},{:.10g},{:.8g},{:.10g},{:.4g},{},{:.6f},{:.8g},{:.8g},{:.8g},{:.8g},"
+            "{:.8g}\n",
+            flow.time(), last.probe_pressure, last.pressure_drop, last.bed_height, last.mean_height,
+            courant, flow.poisson_report().iterations, last.mean_abs_cos_z, carried.walls.x(),
+            carried.walls.y(), carried.walls.z(), carried.acceleration, carried.gas);
     }
     if (fields_every && n % fields_every == 0) write_snapshots();
     const bool checkpoint_due = checkpoint_every && n % checkpoint_every == 0;
     if (wall_checkpoint.due() || checkpoint_due) {
       if (history.is_open()) history.flush();
-      write_bed_checkpoint(dir, flow, statistics, dem, case_text, clock.total());
+      write_bed_checkpoint(dir, flow, statistics, balance, dem, case_text, clock.total());
     }
     progress.update(n - first, flow.time());
   }
   progress.finish();
   if (!fields_every || flow.step_count() % fields_every != 0) write_snapshots();
-  write_bed_checkpoint(dir, flow, statistics, dem, case_text, clock.total());
+  write_bed_checkpoint(dir, flow, statistics, balance, dem, case_text, clock.total());
   if (history.is_open()) {
     history.close();
     commit_partial(dir / "history.csv");
@@ -282,6 +311,16 @@ int run_bed(const BedOptions& options) {
   summary["pressure_drop_mean"] = window.n > 0 ? window.drop / window.n : 0.0;
   summary["pressure_drop_over_weight"] = window.n > 0 ? window.drop / window.n / weight : 0.0;
   summary["bed_height_mean"] = window.n > 0 ? window.height / window.n : 0.0;
+  // The particles' vertical momentum balance over the window, Pa
+  // (coupling/bed_momentum_balance.hpp).
+  summary["momentum_balance"] = {
+      {"weight", weight},
+      {"carried_by_walls_x", window.balance_mean(window.balance.walls.x())},
+      {"carried_by_walls_y", window.balance_mean(window.balance.walls.y())},
+      {"carried_by_walls_z", window.balance_mean(window.balance.walls.z())},
+      {"particle_acceleration", window.balance_mean(window.balance.acceleration)},
+      {"carried_by_gas", window.balance_mean(window.balance.gas)},
+      {"history_lines", window.balance_n}};
   summary["orientation"] = {{"mean_abs_cos_x", averages.mean_direction_cosine.x()},
                             {"mean_abs_cos_y", averages.mean_direction_cosine.y()},
                             {"mean_abs_cos_z", averages.mean_direction_cosine.z()},
@@ -300,6 +339,14 @@ int run_bed(const BedOptions& options) {
         "clamped ({} particles over {} steps)",
         range[1], particle_count, flow.step_count() - first);
   if (Runtime::rank() == 0) write_summary(dir, summary);
+  if (window.balance_n > 0)
+    spdlog::info(
+        "over the window the walls carry {:.2f}% (side walls), {:.2f}% (front and back), {:.2f}% "
+        "(distributor) of the weight, the gas {:.2f}%",
+        100 * window.balance_mean(window.balance.walls.x()) / weight,
+        100 * window.balance_mean(window.balance.walls.y()) / weight,
+        100 * window.balance_mean(window.balance.walls.z()) / weight,
+        100 * window.balance_mean(window.balance.gas) / weight);
   spdlog::info(
       "t = {:.4g} s: pressure at {:g} mm {:.1f} +- {:.1f} Pa, drop {:.3f} of the weight, bed "
       "height {:.1f} mm; {:.0f} s ({:.3g} simulated s per hour); wrote {}",

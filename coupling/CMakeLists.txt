@@ -17,5 +17,6 @@ add_library(shapeflow_coupling
   bed_case.cpp
   distributor.cpp
   bed_statistics.cpp
+  bed_momentum_balance.cpp
 )
 target_link_libraries(shapeflow_coupling PUBLIC shapeflow_ibm shapeflow_dem shapeflow_correlations)

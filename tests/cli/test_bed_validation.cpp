@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/io/hdf5_file.hpp"
 #include "tests/cli/run_command.hpp"
 #include "tests/core/shapes/mesh_fixtures.hpp"
 
@@ -40,6 +41,28 @@ TEST(BedValidation, AFluidizedBedCarriesItsWeight) {
   // The lowest cells' centres are 1.5 mm up (a layer of beads below them is not counted) and the
   // walls' friction holds a little: 5%.
   EXPECT_NEAR(carried, 1.0, 0.05);
+  // The particles' momentum balance (coupling/bed_momentum_balance.hpp) finds the gas's share
+  // from the particles' loads; the pressure drop finds it from the gas's pressure at the lowest
+  // cells. The two agree when the loads' reactions go into the gas (Newton's third law between
+  // the phases), but for the beads in the lowest cells (3 mm): their reactions land partly on the
+  // distributor's prescribed inflow, and the pressure below those cells' centres is not measured.
+  // So the pressure drop falls short of the gas's share by at most the weight of those beads (a
+  // bead's gas force about its weight), counted in the final snapshot.
+  const auto& balance = s["momentum_balance"];
+  const double weight = s["weight_per_area"].get<double>();
+  const double gas = balance["carried_by_gas"].get<double>();
+  const auto z = read_hdf5_dataset(dir / "bed" / "particles_000000.h5", "/position").values;
+  double lowest = 0;
+  for (std::size_t i = 2; i < z.size(); i += 3) lowest += z[i] < 0.003;
+  lowest /= double(z.size() / 3);
+  std::printf(
+      "momentum balance, shares of the weight: gas %.4f (pressure drop %.4f; beads in the lowest "
+      "cells %.4f), side walls %.4f, front and back %.4f, distributor %.4f, acceleration %.4f\n",
+      gas / weight, carried, lowest, balance["carried_by_walls_x"].get<double>() / weight,
+      balance["carried_by_walls_y"].get<double>() / weight,
+      balance["carried_by_walls_z"].get<double>() / weight,
+      balance["particle_acceleration"].get<double>() / weight);
+  EXPECT_NEAR(s["pressure_drop_mean"].get<double>(), gas, lowest * weight);
   EXPECT_GT(height, packed);  // expanded, bubbling
   EXPECT_GT(s["probe_pressure_std"].get<double>(), 0.05 * s["probe_pressure_mean"].get<double>());
 }

@@ -198,15 +198,19 @@ TEST_F(BedCommand, GivesTheSameAnswerOnOneRankAndOnTwo) {
     // solver's tolerance, not bits; the particles follow (no collision is near a tie this early).
     const auto h1 = rows(one / "history.csv"), h2 = rows(two / "history.csv");
     ASSERT_EQ(h1.size(), h2.size());
-    double pressure = 0, bed_height = 0;
+    double pressure = 0, bed_height = 0, gas = 0;
     for (std::size_t n = 0; n < h1.size(); ++n) {
       pressure = std::max(pressure, std::abs(h1[n][1] - h2[n][1]) / (1 + std::abs(h1[n][1])));
       bed_height = std::max(bed_height, std::abs(h1[n][4] - h2[n][4]));
+      gas = std::max(gas, std::abs(h1[n][12] - h2[n][12]) / (1 + std::abs(h1[n][12])));
     }
-    std::printf("1 against 2 ranks %s: probe pressure %.2e (relative), mean height %.2e m\n",
-                layout.c_str(), pressure, bed_height);
+    std::printf(
+        "1 against 2 ranks %s: probe pressure %.2e (relative), mean height %.2e m, the gas's "
+        "share of the momentum balance %.2e (relative)\n",
+        layout.c_str(), pressure, bed_height, gas);
     EXPECT_LT(pressure, 1e-6) << layout;
     EXPECT_LT(bed_height, 1e-9) << layout;
+    EXPECT_LT(gas, 1e-6) << layout;
   }
 }
 

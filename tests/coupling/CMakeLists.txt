@@ -5,7 +5,8 @@ shapeflow_test(test_coupling_unit LABELS unit RANKS 1 LIBRARIES shapeflow_coupli
   test_void_fraction.cpp
   test_point_particle_coupling.cpp
   test_fixed_bed.cpp
-  test_distributor.cpp)
+  test_distributor.cpp
+  test_bed_momentum_balance.cpp)
 
 shapeflow_test(test_coupling_forces LABELS unit LIBRARIES shapeflow_coupling SOURCES
   forces/test_correlation_loads.cpp
