@@ -1,9 +1,11 @@
 #include "cli/command.hpp"
 
+#include <fmt/format.h>
 #include <mpi.h>
 #include <petscsys.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -76,8 +78,15 @@ std::vector<std::string> history_until(const std::filesystem::path& csv, double 
   std::vector<std::string> lines;
   std::string line;
   std::getline(earlier, line);  // the header
-  while (std::getline(earlier, line) && !line.empty() && std::stod(line) <= time * (1 + 1e-12))
+  while (std::getline(earlier, line) && !line.empty()) {
+    char* end = nullptr;
+    const double t = std::strtod(line.c_str(), &end);
+    if (end == line.c_str() || *end != ',')
+      throw InputError(fmt::format("--restart: {}: line {} does not start with a time: {}",
+                                   csv.string(), lines.size() + 2, line));
+    if (t > time * (1 + 1e-12)) break;
     lines.push_back(line);
+  }
   MPI_Barrier(PETSC_COMM_WORLD);
   return lines;
 }

@@ -200,13 +200,6 @@ int run_bed(const BedOptions& options) {
   const std::vector<std::string> earlier = options.restart.empty()
                                                ? std::vector<std::string>{}
                                                : history_until(dir / "history.csv", flow.time());
-  std::ofstream history;
-  if (Runtime::rank() == 0) {
-    history.open(partial_path(dir / "history.csv"));
-    history << "time,probe_pressure,pressure_drop,bed_height,mean_height,courant,"
-               "poisson_iterations,mean_abs_cos_z,carried_by_walls_x,carried_by_walls_y,"
-               "carried_by_walls_z,particle_acceleration,carried_by_gas\n";
-  }
   for (const std::string& line : earlier) {
     std::vector<double> v;
     std::istringstream row(line);
@@ -217,11 +210,18 @@ int run_bed(const BedOptions& options) {
         throw InputError(fmt::format("--restart: {}: a line holds '{}', not a number: {}",
                                      (dir / "history.csv").string(), field, line));
     }
-    if (history.is_open()) history << line << "\n";
     if (v.size() < 4 || v[0] < bed.statistics_start) continue;
     window.add(v[1], v[2], v[3]);
     if (v.size() >= 13)
       window.add({.walls = Vec3(v[8], v[9], v[10]), .acceleration = v[11], .gas = v[12]});
+  }
+  std::ofstream history;  // opened once the earlier lines have been read back
+  if (Runtime::rank() == 0) {
+    history.open(partial_path(dir / "history.csv"));
+    history << "time,probe_pressure,pressure_drop,bed_height,mean_height,courant,"
+               "poisson_iterations,mean_abs_cos_z,carried_by_walls_x,carried_by_walls_y,"
+               "carried_by_walls_z,particle_acceleration,carried_by_gas\n";
+    for (const std::string& line : earlier) history << line << "\n";
   }
   const long total_steps = std::lround(bed.end_time / dt);
   auto every = [dt](double interval) {

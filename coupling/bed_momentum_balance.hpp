@@ -36,7 +36,7 @@ class BedMomentumBalance {
   // The interval's start, so that a restart continues it (the DEM's checkpoint keeps the walls'
   // impulses since). Collective.
   void write_state(Hdf5Writer& h5) const;
-  // A checkpoint from before the balance starts a new interval at `time`. Collective.
+  // A checkpoint from before the balance existed starts a new interval at its time. Collective.
   void read_state(const std::filesystem::path& file, const dem::DemSystem& dem);
 
  private:

@@ -159,6 +159,29 @@ TEST_F(BedCommand, RestartContinuesBitForBit) {
   EXPECT_NEAR(p2, p1, 1e-9 * std::abs(p1));
 }
 
+// A history the restart cannot read back (a line cut or edited) is refused, naming the file,
+// before the run writes anything.
+TEST_F(BedCommand, ARestartRefusesAHistoryItCannotRead) {
+  const std::string c = write_case(bed);
+  const auto run = dir / "cut";
+  ASSERT_EQ(test::run("bed " + c + " -o " + run.string() + " --set run.end_time=0.02").exit_code,
+            0);
+  const std::string history = read(run / "history.csv");
+  for (const auto& [damaged, message] :
+       {std::pair{history.substr(0, history.find('\n', history.find('\n') + 1) + 1) + "x,1,2\n",
+                  std::string("does not start with a time")},
+        std::pair{history.substr(0, history.find('\n') + 1) + "0.0001,1.5,oops,0.05\n",
+                  std::string("'oops', not a number")}}) {
+    std::ofstream(run / "history.csv") << damaged;
+    const auto r = test::run("bed " + c + " -o " + run.string() + " --restart " +
+                             (run / "checkpoint.h5").string() + " --set run.end_time=0.03");
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.output.find((run / "history.csv").string() + ": "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(run / ".history.csv.partial"));
+  }
+}
+
 // A checkpoint written before a key existed (here coupling.volume_averaged_model: its case text
 // lacks the line) restarts when the run keeps the key's default, the behaviour of the code that
 // wrote it, and is refused as another case when the run changes it.
