@@ -503,6 +503,7 @@ void DemSystem::integrate() {
            x.z() >= lo.z() && x.z() <= hi.z();
   };
   bool all_inside = true;
+  if (settings_.hard_walls) wall_impulse_.resize(walls_.size(), Vec3::Zero());
   for (std::size_t p = 0; p < particles.size(); ++p) {
     const int type = particles.type[p];
     const auto& t = types_[type];
@@ -525,10 +526,8 @@ void DemSystem::integrate() {
         const Vec3 before = particles.velocity[p];
         if (rebound_from(walls_[w], t, pair(t.material, walls_[w].material).restitution,
                          {particles.position[p], particles.velocity[p], particles.orientation[p],
-                          particles.omega_body[p]})) {
-          wall_impulse_.resize(walls_.size(), Vec3::Zero());
+                          particles.omega_body[p]}))
           wall_impulse_[w] += t.mass * (particles.velocity[p] - before);
-        }
       }
     all_inside &= inside(particles.position[p], type);
   }

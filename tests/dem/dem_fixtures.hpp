@@ -1,6 +1,6 @@
 #pragma once
 // Small DEM systems for the contact-law tests: spheres of radius 1 mm against a wall z = 0 or
-// against each other, no gravity.
+// against each other, with the given settings (default: no gravity, soft walls).
 #include <memory>
 #include <string>
 
@@ -19,12 +19,12 @@ inline Material glass(double restitution, double friction = 0.0) {
 }
 
 inline std::unique_ptr<DemSystem> sphere_system(const Material& material, const std::string& law,
-                                                double dt, bool with_wall = true) {
+                                                double dt, bool with_wall = true,
+                                                DemSettings settings = {}) {
   std::vector<ParticleType> types{make_particle_type("sphere", Sphere(radius), 1, density, 0)};
   Domain domain{Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), {false, false, false}};
   std::vector<Wall> walls;
   if (with_wall) walls.push_back({"floor", Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero(), 0});
-  DemSettings settings;
   settings.time_step = dt;
   return std::make_unique<DemSystem>(types, std::vector<Material>{material}, walls, domain,
                                      make_normal_model(law),

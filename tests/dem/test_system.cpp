@@ -40,16 +40,9 @@ TEST(DemSystem, ExternalLoadsAccelerateAndSpinAFreeSphere) {
 
 // One glass sphere of the contact-law tests over the floor z = 0, under gravity g.
 std::unique_ptr<DemSystem> sphere_on_floor(const Vec3& g, double friction, double dt) {
-  std::vector<ParticleType> types{
-      make_particle_type("sphere", Sphere(test::radius), 1, test::density, 0)};
-  Domain domain{Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), {false, false, false}};
-  std::vector<Wall> walls{{"floor", Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero(), 0}};
   DemSettings settings;
-  settings.time_step = dt;
   settings.gravity = g;
-  return std::make_unique<DemSystem>(types, std::vector<Material>{test::glass(0.5, friction)},
-                                     walls, domain, make_normal_model("hertz_damped"),
-                                     make_rotation_integrator("seelen_2016"), settings);
+  return test::sphere_system(test::glass(0.5, friction), "hertz_damped", dt, true, settings);
 }
 
 const double sphere_mass = test::density * 4.0 / 3.0 * pi * std::pow(test::radius, 3);
@@ -76,6 +69,21 @@ TEST(DemSystem, TheWallsImpulsesAreTheMomentumTheyGiveTheParticles) {
   // would be 2e-6 of it.
   EXPECT_NEAR((impulses[0] - (change - sphere_mass * g * (steps * dt))).norm(), 0.0,
               1e-9 * sphere_mass * start.norm());
+}
+
+// A hard floor (dem/hard_wall.hpp) reverses a sphere's approach of 1 m/s at e = 0.8 at once: its
+// impulse is m (1 + e) v, exactly as the rebound's velocity change.
+TEST(DemSystem, AHardWallsImpulseIsItsRebound) {
+  DemSettings settings;
+  settings.hard_walls = true;
+  auto system = test::sphere_system(test::glass(0.8), "hertz_damped", 1e-5, true, settings);
+  system->particles.add(0, 0, Vec3(0, 0, 1.5 * test::radius), Vec3(0, 0, -1));
+  system->initialise();
+  for (int n = 0; n < 200; ++n) system->step();  // 2 ms: one rebound, then away
+  EXPECT_NEAR(system->particles.velocity[0].z(), 0.8, 1e-12);
+  const Vec3 impulse = system->take_wall_impulses()[0];
+  EXPECT_NEAR(impulse.z(), sphere_mass * 1.8, 1e-12 * sphere_mass);
+  EXPECT_NEAR(impulse.x(), 0.0, 1e-15 * sphere_mass);
 }
 
 // A sphere on a slope of 30 degrees (gravity tilted over a level floor) rolls without slipping
