@@ -4,6 +4,50 @@
 
 namespace shapeflow::coupling {
 
+namespace {
+// The pressure's ghosts beyond a wall continued linearly from the first two cells, so that its
+// gradient near the wall is the first cells' and not zero, as the flow solver's ghosts (a copy
+// of the first cell) would make it. The projection needs no pressure condition at a wall: the
+// zero-gradient copy is the solver's convention, not the gas's state. Next to a distributor it
+// matters: the gas's pressure falls as steeply through the bed's lowest beads as above them, and
+// with the copy the beads in the lowest half-cell lost the pressure-gradient force that carries
+// about (1 - eps) of their weight (model A). The ghosts of a non-periodic side lie on the wall
+// itself (flow::StaggeredGrid::node), so the value there is the line's at the wall. The sides
+// are filled direction by direction, so an edge's ghost continues its neighbours' ghosts.
+void extrapolate_to_walls(const flow::StaggeredGrid& grid, flow::LocalField& field) {
+  const flow::IndexRange& o = grid.owned();
+  const flow::IndexRange& g = grid.ghosted();
+  for (int d = 0; d < 3; ++d) {
+    const int n = grid.cells(d);
+    if (grid.periodic(d) || n < 2) continue;
+    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+    for (int side = 0; side < 2; ++side) {
+      if ((side == 0 && o.begin[d] != 0) || (side == 1 && o.end[d] != n)) continue;
+      const int first = side == 0 ? 0 : n - 1, second = side == 0 ? 1 : n - 2;
+      const int ghost_begin = side == 0 ? g.begin[d] : n, ghost_end = side == 0 ? 0 : g.end[d];
+      const double x1 = grid.node(flow::pressure, d, first);
+      const double x2 = grid.node(flow::pressure, d, second);
+      const double wall = grid.node(flow::pressure, d, side == 0 ? -1 : n);
+      const double t = (wall - x1) / (x2 - x1);
+      for (int a = g.begin[e1]; a < g.end[e1]; ++a)
+        for (int b = g.begin[e2]; b < g.end[e2]; ++b) {
+          std::array<int, 3> at{};
+          at[e1] = a;
+          at[e2] = b;
+          at[d] = first;
+          const double p1 = field.at(at);
+          at[d] = second;
+          const double p2 = field.at(at);
+          for (int ghost = ghost_begin; ghost < ghost_end; ++ghost) {
+            at[d] = ghost;
+            field(at[0], at[1], at[2]) = p1 + t * (p2 - p1);
+          }
+        }
+    }
+  }
+}
+}  // namespace
+
 GridFluid::GridFluid(const flow::NavierStokes& flow, const Interpolation& scheme, double density,
                      Vec voidage)
     : grid_(flow.grid()), scheme_(scheme), density_(density) {
@@ -15,7 +59,8 @@ GridFluid::GridFluid(const flow::NavierStokes& flow, const Interpolation& scheme
     fields_[std::size_t(c)] = std::make_unique<flow::LocalField>(grid_.dm(), flow.velocity(c));
   fields_[3] = std::make_unique<flow::LocalField>(grid_.dm(), flow.pressure_field());
   for (int c = 0; c < 3; ++c) flow.fill_boundary_ghosts(c, *fields_[std::size_t(c)]);
-  flow.fill_boundary_ghosts(flow::pressure, *fields_[3]);
+  flow.fill_boundary_ghosts(flow::pressure, *fields_[3]);  // the copy where one cell is all
+  extrapolate_to_walls(grid_, *fields_[3]);
 }
 
 FluidAtParticle GridFluid::at(const Vec3& x) const {

@@ -1,6 +1,7 @@
 // coupling/grid_fluid: the fluid at particles from a flow solver's fields, next to walls: a
 // quadratic channel profile and its gradient, vorticity and pressure gradient are recovered
-// exactly by the 27-point scheme, on one rank and split over two (the same values).
+// exactly by the 27-point scheme, and a uniform pressure gradient up to the walls by both
+// schemes, on one rank and split over two (the same values).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -46,8 +47,8 @@ TEST(GridFluid, RecoversAQuadraticChannelFlowItsGradientsAndThePressureGradient)
                       std::abs(f.velocity_gradient(0, 1) - 4 * s),
                       std::abs(f.velocity_gradient(2, 1) - 2 * s),
                       (f.vorticity - Vec3(2 * s, 0, -4 * s)).norm()});
-    // The pressure's ghosts beyond a wall repeat the first cell (zero gradient): exact from the
-    // second cell centre on.
+    // The pressure's ghosts beyond a wall continue the first two cells' line: a quadratic is
+    // exact from the second cell centre on.
     if (y > 0.2 && y < 0.8)
       worst_pressure =
           std::max(worst_pressure, (f.pressure_gradient - density * Vec3(0, 4 * y - 1, 0)).norm());
@@ -55,6 +56,49 @@ TEST(GridFluid, RecoversAQuadraticChannelFlowItsGradientsAndThePressureGradient)
   EXPECT_GT(checked, 50);
   EXPECT_LT(worst, 1e-12);
   EXPECT_LT(worst_pressure, 1e-12);
+}
+
+// Across a bed's lowest cells the gas's pressure falls uniformly (Ergun's gradient through the
+// packing), down to the distributor: the beads there feel it as those above do. With the flow
+// solver's zero-gradient ghosts the gradient vanished between the wall and the first cell
+// centre. A pressure linear in every direction, on a grid walled in two directions (stretched in
+// one): its gradient exact at every point, by either scheme.
+TEST(GridFluid, RecoversAUniformPressureGradientUpToTheWalls) {
+  flow::Boundaries b = flow::Boundaries::all_periodic();
+  b.side[1][0] = b.side[1][1] = flow::BoundaryCondition::wall();
+  b.side[2][0] = flow::BoundaryCondition::inflow(Vec3(0, 0, 0.3));
+  b.side[2][1] = flow::BoundaryCondition::outflow(Vec3(0, 0, 0.3));
+  const flow::StaggeredGrid grid(
+      MPI_COMM_WORLD,
+      {flow::Axis::uniform(0, 2, 8, true), flow::Axis::stretched(0, 1, 0.3, 0.7, 0.08, 1.2),
+       flow::Axis::uniform(0, 1, 6, false)},
+      b);
+  flow::NavierStokes flow(grid, {.viscosity = 1e-3, .time_step = 1e-3});
+  const Vec3 gradient(0, -2.5, -7);  // per unit density
+  flow.set_pressure([&](const Vec3& x) { return 4 + gradient.dot(x); });
+  const double density = 1.2;
+  for (const std::string name : {"trilinear", "triquadratic"}) {
+    const auto scheme = make_interpolation(name);
+    const GridFluid fluid(flow, *scheme, density);
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    double worst = 0, nearest_wall = 1;
+    int checked = 0;
+    const auto& owned = grid.owned();
+    for (int n = 0; n < 400; ++n) {
+      const Vec3 x(2 * u(random), u(random), u(random));
+      bool mine = true;
+      for (int d = 0; d < 3; ++d)
+        mine &= x(d) >= grid.axis(d).face(owned.begin[d]) && x(d) < grid.axis(d).face(owned.end[d]);
+      if (!mine) continue;
+      ++checked;
+      nearest_wall = std::min({nearest_wall, x.y(), 1 - x.y(), x.z(), 1 - x.z()});
+      worst = std::max(worst, (fluid.at(x).pressure_gradient - density * gradient).norm());
+    }
+    EXPECT_GT(checked, 50) << name;
+    EXPECT_LT(nearest_wall, 0.02) << name;  // points between a wall and its first cell centre
+    EXPECT_LT(worst, 1e-11 * density * gradient.norm()) << name;
+  }
 }
 
 }  // namespace
