@@ -59,12 +59,7 @@ BedReading BedStatistics::read(const flow::NavierStokes& flow, const dem::DemSys
   while (k + 2 < nz && z.centre(k + 1) < probe_height_) ++k;
   const double w = (probe_height_ - z.centre(k)) / (z.centre(k + 1) - z.centre(k));
   r.probe_pressure = (1 - w) * excess(k) + w * excess(k + 1);
-  // At the distributor: the pressure continued linearly from the two lowest cells, as the
-  // particles feel it (coupling/grid_fluid.cpp), so that the beads below the lowest centres
-  // count. In the study's bed it measures the gas's share of the particles' momentum balance to
-  // 0.4% of the weight; the lowest cells' own pressure misses 1.3 to 1.9%.
-  r.pressure_drop =
-      excess(0) + (z.lower() - z.centre(0)) / (z.centre(1) - z.centre(0)) * (excess(1) - excess(0));
+  r.pressure_drop = excess(0);
   r.bed_height = bed_height(dem, &r.mean_height);
   r.mean_abs_cos_z = mean_abs_cos_z(dem);
   return r;

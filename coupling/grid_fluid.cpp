@@ -46,6 +46,32 @@ void extrapolate_to_walls(const flow::StaggeredGrid& grid, flow::LocalField& fie
     }
   }
 }
+
+// In volume-averaged flow the velocity on a side is a flux: the continuity takes eps = 1 there
+// (flow/voidage_projection.cpp), so a distributor's face holds the superficial U, where the faces
+// inside hold the gas's own, interstitial speed, U / eps in a packed layer. The beads on the
+// plate would see the two blended, their drag cut by up to half; the gas entering their cell
+// moves at the flux over that cell's voidage.
+void interstitial_at_sides(const flow::StaggeredGrid& grid, const flow::LocalField& eps, int d,
+                           flow::LocalField& normal_velocity) {
+  const flow::IndexRange& o = grid.owned();
+  const flow::IndexRange& g = grid.ghosted();
+  const int n = grid.cells(d);
+  if (grid.periodic(d)) return;
+  const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+  for (int side = 0; side < 2; ++side) {
+    if ((side == 0 && o.begin[d] != 0) || (side == 1 && o.end[d] != n)) continue;
+    for (int a = g.begin[e1]; a < g.end[e1]; ++a)
+      for (int b = g.begin[e2]; b < g.end[e2]; ++b) {
+        std::array<int, 3> face{}, cell{};
+        face[e1] = cell[e1] = a;
+        face[e2] = cell[e2] = b;
+        face[d] = side == 0 ? 0 : n;
+        cell[d] = side == 0 ? 0 : n - 1;
+        normal_velocity(face[0], face[1], face[2]) /= eps.at(cell);
+      }
+  }
+}
 }  // namespace
 
 GridFluid::GridFluid(const flow::NavierStokes& flow, const Interpolation& scheme, double density,
@@ -58,7 +84,10 @@ GridFluid::GridFluid(const flow::NavierStokes& flow, const Interpolation& scheme
   for (int c = 0; c < 3; ++c)
     fields_[std::size_t(c)] = std::make_unique<flow::LocalField>(grid_.dm(), flow.velocity(c));
   fields_[3] = std::make_unique<flow::LocalField>(grid_.dm(), flow.pressure_field());
-  for (int c = 0; c < 3; ++c) flow.fill_boundary_ghosts(c, *fields_[std::size_t(c)]);
+  for (int c = 0; c < 3; ++c) {
+    flow.fill_boundary_ghosts(c, *fields_[std::size_t(c)]);
+    if (voidage_) interstitial_at_sides(grid_, *voidage_, c, *fields_[std::size_t(c)]);
+  }
   flow.fill_boundary_ghosts(flow::pressure, *fields_[3]);  // the copy where one cell is all
   extrapolate_to_walls(grid_, *fields_[3]);
 }

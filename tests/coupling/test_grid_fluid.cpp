@@ -101,5 +101,46 @@ TEST(GridFluid, RecoversAUniformPressureGradientUpToTheWalls) {
   }
 }
 
+// In volume-averaged flow a side's velocity is the superficial flux (the continuity takes eps = 1
+// there), the faces inside the gas's interstitial speed. A uniform stream through a uniform
+// packing, eps = 0.5, from a distributor at U = 0.3 m/s: the gas moves at U / eps = 0.6 m/s
+// everywhere, up to the plate and the outflow. Without the side's division by the voidage of the
+// cell next to it the beads in the lowest cells saw 0.3 to 0.6 m/s.
+TEST(GridFluid, GivesTheInterstitialVelocityUpToADistributor) {
+  flow::Boundaries b = flow::Boundaries::all_periodic();
+  const double superficial = 0.3, voidage = 0.5;
+  b.side[2][0] = flow::BoundaryCondition::inflow(Vec3(0, 0, superficial));
+  b.side[2][1] = flow::BoundaryCondition::outflow(Vec3(0, 0, superficial));
+  const flow::StaggeredGrid grid(
+      MPI_COMM_WORLD,
+      {flow::Axis::uniform(0, 1, 4, true), flow::Axis::uniform(0, 1, 4, true),
+       flow::Axis::stretched(0, 1, 0.3, 0.7, 0.08, 1.2)},
+      b);
+  flow::NavierStokes flow(grid, {.viscosity = 1e-3, .time_step = 1e-3});
+  // The sides hold the flux (set_velocity gives boundary faces the side's value).
+  flow.set_velocity([&](const Vec3&) { return Vec3(0, 0, superficial / voidage); });
+  PetscHandle<Vec, VecDestroy> eps;
+  PETSC_CHECK(DMCreateGlobalVector(grid.dm(), eps.out()));
+  PETSC_CHECK(VecSet(eps, voidage));
+  for (const std::string name : {"trilinear", "triquadratic"}) {
+    const auto scheme = make_interpolation(name);
+    const GridFluid fluid(flow, *scheme, 1.2, eps);
+    double worst = 0, nearest_side = 1;
+    const auto& owned = grid.owned();
+    const flow::Axis& z = grid.axis(2);
+    for (int n = 0; n <= 100; ++n) {
+      const Vec3 x(0.37, 0.61,
+                   z.face(owned.begin[2]) +
+                       (z.face(owned.end[2]) - z.face(owned.begin[2])) * (0.999 * n / 100.0));
+      nearest_side = std::min({nearest_side, x.z(), 1 - x.z()});
+      const FluidAtParticle f = fluid.at(x);
+      worst = std::max(worst, (f.velocity - Vec3(0, 0, superficial / voidage)).norm());
+      EXPECT_DOUBLE_EQ(f.voidage, voidage);
+    }
+    EXPECT_LT(nearest_side, 0.011) << name;
+    EXPECT_LT(worst, 1e-12) << name;
+  }
+}
+
 }  // namespace
 }  // namespace shapeflow::coupling
