@@ -31,6 +31,22 @@ BedStatistics::BedStatistics(const flow::StaggeredGrid& grid, double gas_density
   map_sums_.assign(std::size_t(grid.cells(0)) * std::size_t(grid.cells(2)), 0.0);
 }
 
+// The pressure drop over the bed, distributor to top, is the lowest cells' plus what the gas's
+// pressure changes below their centres, as each model's particles feel it. Model A: they feel
+// -V_p grad p, continued linearly from the two lowest cells to the distributor
+// (coupling/grid_fluid.cpp); the beads below the centres take that share of their weight from
+// it. Model B: they feel Archimedes' upthrust and no gas pressure, and the reactions of the beads
+// below the centres go to the faces above them, so the gas's momentum balance closes at the
+// lowest centres. In the study's beds this measures the gas's share of the particles' momentum
+// balance to 1.3% of the weight in either model, 0.2 to 0.6% in the full bed (the lowest cells'
+// own missed 1.8 to 5.4% in model A; continued, model B's overshot by 7.5%).
+double BedStatistics::below_lowest_centres(const flow::NavierStokes& flow, double lowest,
+                                           double next) const {
+  if (flow.volume_averaged_model() == flow::NavierStokes::VolumeAveragedModel::b) return 0;
+  const flow::Axis& z = grid_.axis(2);
+  return (z.lower() - z.centre(0)) / (z.centre(1) - z.centre(0)) * (next - lowest);
+}
+
 BedReading BedStatistics::read(const flow::NavierStokes& flow, const dem::DemSystem& dem) const {
   const int nz = grid_.cells(2);
   std::vector<double> sums(2 * std::size_t(nz), 0.0);  // pressure sums, then cell counts
@@ -59,7 +75,7 @@ BedReading BedStatistics::read(const flow::NavierStokes& flow, const dem::DemSys
   while (k + 2 < nz && z.centre(k + 1) < probe_height_) ++k;
   const double w = (probe_height_ - z.centre(k)) / (z.centre(k + 1) - z.centre(k));
   r.probe_pressure = (1 - w) * excess(k) + w * excess(k + 1);
-  r.pressure_drop = excess(0);
+  r.pressure_drop = excess(0) + below_lowest_centres(flow, excess(0), excess(1));
   r.bed_height = bed_height(dem, &r.mean_height);
   r.mean_abs_cos_z = mean_abs_cos_z(dem);
   return r;

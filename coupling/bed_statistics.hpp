@@ -2,7 +2,8 @@
 // What a fluidized-bed experiment measures (van Wachem et al. 2001), read from the coupled run:
 //   - the gas's pressure above its own hydrostatic pressure, averaged over the column's cross
 //     section (a quasi-2D bed's wall tap sees the same within the cell), at a probe height and at
-//     the distributor (the pressure drop over the bed), both against the outflow's plane;
+//     the distributor (the pressure drop over the bed; below the lowest cells' centres as the
+//     particles feel it: bed_statistics.cpp), both against the outflow's plane;
 //   - the bed height: the height below which a given fraction of the particle centres lie;
 // and, averaged over samples from the statistics' start:
 //   - the void fraction, averaged over the depth (a map of width by height) and over the cross
@@ -26,7 +27,7 @@ namespace shapeflow::coupling {
 
 struct BedReading {
   double probe_pressure = 0;  // Pa over the gas's hydrostatic, at the probe height
-  double pressure_drop = 0;   // Pa, the same at the lowest cells
+  double pressure_drop = 0;   // Pa, the same at the distributor
   double bed_height = 0;      // m
   double mean_height = 0;     // of the particle centres, m
   double mean_abs_cos_z = 0;  // of the elongated particles' axes with the vertical (0: none)
@@ -62,6 +63,7 @@ class BedStatistics {
   void write(const std::filesystem::path& dir) const;
 
  private:
+  double below_lowest_centres(const flow::NavierStokes& flow, double lowest, double next) const;
   double bed_height(const dem::DemSystem& dem, double* mean) const;
   double mean_abs_cos_z(const dem::DemSystem& dem) const;
 

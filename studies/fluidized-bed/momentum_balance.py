@@ -11,8 +11,8 @@ the distributor between history lines (coupling/bed_momentum_balance.hpp),
 with the weight less buoyancy from summary.json. Prints, per run, the means over T_from to T_until
 as shares of the weight: the walls normal to x (the side walls' friction), to y (the front and
 back plates' friction) and to z (the distributor's support), the gas, the particles'
-acceleration, and the pressure drop the run measures at its lowest cells. Draws the shares over
-time, as means over 0.1 s.
+acceleration, and the pressure drop the run measures at the distributor (runs up to commit
+751ae7f: at its lowest cells' centres). Draws the shares over time, as means over 0.1 s.
 """
 import csv
 import json
@@ -29,7 +29,7 @@ COLUMNS = ["carried_by_walls_x", "carried_by_walls_y", "carried_by_walls_z", "ca
            "particle_acceleration", "pressure_drop"]
 NAMES = {"carried_by_walls_x": "side walls", "carried_by_walls_y": "front and back plates",
          "carried_by_walls_z": "distributor", "carried_by_gas": "gas",
-         "particle_acceleration": "acceleration", "pressure_drop": "pressure drop (lowest cells)"}
+         "particle_acceleration": "acceleration", "pressure_drop": "pressure drop"}
 SMOOTHING = 0.1  # s
 
 

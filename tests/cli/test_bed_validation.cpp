@@ -1,10 +1,10 @@
 // A fluidized bed carries its weight (issue 8's application, the momentum balance every
 // fluidized-bed measurement rests on): above minimum fluidization the gas carries the bed, and
 // the mean pressure drop over it is its weight less its buoyancy per area of the distributor
-// (Kunii & Levenspiel 1991, Fluidization Engineering, ch. 3); and the bed stands higher than
-// packed. The demo's slice of
-// the bed of studies/fluidized-bed/: 2,000 beads of 1.545 mm in 30 x 8 x 150 mm, air at 0.9 m/s
-// (1.8 U_mf by Wen & Yu), 0.6 s, averages over the last 0.3 s (a minute on one core).
+// (Kunii & Levenspiel 1991, Fluidization Engineering, ch. 3), less what the walls carry; and the
+// bed stands higher than packed. The demo's slice of the bed of studies/fluidized-bed/: 2,000
+// beads of 1.545 mm in 30 x 8 x 150 mm, air at 0.9 m/s (1.8 U_mf by Wen & Yu), 0.6 s, averages
+// over the last 0.3 s (a minute on one core).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,13 +39,12 @@ TEST(BedValidation, AFluidizedBedCarriesItsWeight) {
       "+- %.1f Pa\n",
       carried, 1e3 * height, 1e3 * packed, s["probe_pressure_mean"].get<double>(),
       s["probe_pressure_std"].get<double>());
-  // The lowest cells' centres are 1.5 mm up (the pressure force on the beads below them is not
-  // counted), the distributor holds a few beads and the walls' friction brakes the packets the
-  // gas pushes up (studies/fluidized-bed/README.md, "Who carries the bed"): 5%.
-  EXPECT_NEAR(carried, 1.0, 0.05);
   // The particles' momentum balance (coupling/bed_momentum_balance.hpp): the gas's share is
   // what the walls and the particles' acceleration leave of the weight. Fluidised, the gas
-  // carries the bed, but for the same few per cent.
+  // carries the bed, but for what the distributor holds (a few beads) and what the walls'
+  // friction takes or adds: it brakes the packets the gas pushes up
+  // (studies/fluidized-bed/README.md, "Who carries the bed"), 4% of the weight in this slice.
+  // 5%, on the gas's share: the pressure drop is that share (below), not the weight.
   const auto& balance = s["momentum_balance"];
   const double weight = s["weight_per_area"].get<double>();
   const double gas = balance["carried_by_gas"].get<double>();
@@ -64,10 +63,10 @@ TEST(BedValidation, AFluidizedBedCarriesItsWeight) {
   // The pressure drop measures the same share from the gas's side. The two agree when the
   // loads' reactions go into the gas (Newton's third law between the phases), but for the beads
   // in the lowest cells (3 mm): their reactions' weights on the distributor's prescribed inflow
-  // go to the next faces up, and the pressure gradient the beads below those cells' centres feel
-  // (model A) lies below the lowest pressure measured. So the pressure drop misses the gas's
-  // share by at most the weight of those beads (a bead's gas force about its weight), counted in
-  // the final snapshot.
+  // go to the next faces up, and below those cells' centres the pressure is the line the beads
+  // there feel (model A; coupling/bed_statistics.cpp), not a solved one. So the pressure drop
+  // misses the gas's share by at most the weight of those beads (a bead's gas force about its
+  // weight), counted in the final snapshot.
   EXPECT_NEAR(s["pressure_drop_mean"].get<double>(), gas, lowest * weight);
   EXPECT_GT(height, packed);  // expanded, bubbling
   EXPECT_GT(s["probe_pressure_std"].get<double>(), 0.05 * s["probe_pressure_mean"].get<double>());
