@@ -4,7 +4,9 @@
 // own nodes, the vorticity from them, and the pressure gradient (the solver's pressure is per unit
 // density: times the fluid density). Holds ghosted copies of the fields, taken at construction
 // (collective): build one per fluid step. In volume-averaged flow the voidage around the particle
-// comes from the cell field, trilinear (a convex combination: it stays in (0, 1]).
+// comes from the cell field, trilinear (a convex combination: it stays in (0, 1]). Next to a
+// wall the pressure is the line through the two cells beside it, and in volume-averaged flow a
+// side's velocity (a flux) is divided by the voidage of the cell beside it (grid_fluid.cpp).
 #include <array>
 #include <memory>
 
