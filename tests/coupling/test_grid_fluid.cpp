@@ -127,11 +127,13 @@ TEST(GridFluid, GivesTheInterstitialVelocityUpToADistributor) {
     const GridFluid fluid(flow, *scheme, 1.2, eps);
     double worst = 0, nearest_side = 1;
     const auto& owned = grid.owned();
-    const flow::Axis& z = grid.axis(2);
+    // A line up through this rank's cells, from its lowest face to just below its highest.
+    auto owned_at = [&](int d, double t) {
+      const flow::Axis& a = grid.axis(d);
+      return a.face(owned.begin[d]) + (a.face(owned.end[d]) - a.face(owned.begin[d])) * t;
+    };
     for (int n = 0; n <= 100; ++n) {
-      const Vec3 x(0.37, 0.61,
-                   z.face(owned.begin[2]) +
-                       (z.face(owned.end[2]) - z.face(owned.begin[2])) * (0.999 * n / 100.0));
+      const Vec3 x(owned_at(0, 0.37), owned_at(1, 0.61), owned_at(2, 0.999 * n / 100.0));
       nearest_side = std::min({nearest_side, x.z(), 1 - x.z()});
       const FluidAtParticle f = fluid.at(x);
       worst = std::max(worst, (f.velocity - Vec3(0, 0, superficial / voidage)).norm());
