@@ -8,6 +8,7 @@
 
 #include "core/runtime/runtime.hpp"
 #include "coupling/grid_fluid.hpp"
+#include "tests/coupling/coupling_fixtures.hpp"
 
 namespace shapeflow::coupling {
 namespace {
@@ -32,14 +33,9 @@ TEST(GridFluid, RecoversAQuadraticChannelFlowItsGradientsAndThePressureGradient)
   std::uniform_real_distribution<double> u(0, 1);
   double worst = 0, worst_pressure = 0;
   int checked = 0;
-  const auto& owned = grid.owned();
   for (int n = 0; n < 400; ++n) {
     const Vec3 x(2 * u(random), u(random), u(random));
-    // Only points in this rank's cells.
-    bool mine = true;
-    for (int d = 0; d < 3; ++d)
-      mine &= x(d) >= grid.axis(d).face(owned.begin[d]) && x(d) < grid.axis(d).face(owned.end[d]);
-    if (!mine) continue;
+    if (!test::in_my_cells(grid, x)) continue;
     ++checked;
     const FluidAtParticle f = fluid.at(x);
     const double y = x.y(), s = 1 - 2 * y;
@@ -84,13 +80,9 @@ TEST(GridFluid, RecoversAUniformPressureGradientUpToTheWalls) {
     std::uniform_real_distribution<double> u(0, 1);
     double worst = 0, nearest_wall = 1;
     int checked = 0;
-    const auto& owned = grid.owned();
     for (int n = 0; n < 400; ++n) {
       const Vec3 x(2 * u(random), u(random), u(random));
-      bool mine = true;
-      for (int d = 0; d < 3; ++d)
-        mine &= x(d) >= grid.axis(d).face(owned.begin[d]) && x(d) < grid.axis(d).face(owned.end[d]);
-      if (!mine) continue;
+      if (!test::in_my_cells(grid, x)) continue;
       ++checked;
       nearest_wall = std::min({nearest_wall, x.y(), 1 - x.y(), x.z(), 1 - x.z()});
       worst = std::max(worst, (fluid.at(x).pressure_gradient - density * gradient).norm());
