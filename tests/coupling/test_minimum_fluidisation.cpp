@@ -3,9 +3,11 @@
 // measured: 1215 spheres of 1.545 mm, 1150 kg/m^3 poured onto a distributor (16 x 16 mm, periodic
 // sideways), settled by the DEM; then air through them at superficial velocities below U_mf (the
 // fixed bed's branch, fitted by a U + b U^2) and above it (the fluidized plateau, the bed's weight
-// per area). U_mf is where the fitted branch reaches the weight. The drag is the Ergun/Wen-Yu law,
+// per area). U_mf is where the fitted branch reaches the weight. The pressure drop is the one the
+// bed command reports (coupling/bed_statistics.hpp: at the distributor, as each model's
+// particles feel the pressure below the lowest cells' centres). The drag is the Ergun/Wen-Yu law,
 // so the references are Ergun's equation at the bed's own voidage eps (from its height, as
-// experiments measure eps_mf: Kunii & Levenspiel 1991, ch. 3),
+// experiments measure eps_mf: Kunii & Levenspiel 1991, ch. 3; the height of its mean surface),
 //   150 mu (1 - eps)^2 U / (eps^3 d^2) + 1.75 rho (1 - eps) U^2 / (eps^3 d) = (1 - eps) (rho_p -
 //   rho) g,
 // and Wen & Yu 1966's correlation Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7, which stands for a
@@ -18,6 +20,7 @@
 #include "core/shapes/primitives.hpp"
 #include "correlations/correlation.hpp"
 #include "correlations/voidage/voidage_law.hpp"
+#include "coupling/bed_statistics.hpp"
 #include "coupling/forces/correlation_loads.hpp"
 #include "coupling/point_particle_coupling.hpp"
 #include "flow/field_access.hpp"
@@ -34,12 +37,12 @@ constexpr int per_row = 9, layers = 15;  // 1215 spheres
 
 flow::StaggeredGrid bed_grid(double inflow) {
   flow::Boundaries sides = flow::Boundaries::all_periodic();
-  sides.side[1][0] = flow::BoundaryCondition::inflow(Vec3(0, inflow, 0));
-  sides.side[1][1] = flow::BoundaryCondition::outflow(Vec3(0, inflow, 0));
+  sides.side[2][0] = flow::BoundaryCondition::inflow(Vec3(0, 0, inflow));
+  sides.side[2][1] = flow::BoundaryCondition::outflow(Vec3(0, 0, inflow));
   return flow::StaggeredGrid(
       MPI_COMM_WORLD,
-      {flow::Axis::uniform(0, across * h, across, true), flow::Axis::uniform(0, up * h, up, false),
-       flow::Axis::uniform(0, across * h, across, true)},
+      {flow::Axis::uniform(0, across * h, across, true),
+       flow::Axis::uniform(0, across * h, across, true), flow::Axis::uniform(0, up * h, up, false)},
       sides);
 }
 
@@ -50,9 +53,9 @@ std::unique_ptr<dem::DemSystem> poured_bed(const flow::StaggeredGrid& grid, doub
   std::vector<dem::ParticleType> types{dem::make_particle_type("s", Sphere(d / 2), 1, rho_p, 0)};
   dem::DemSettings settings;
   settings.time_step = dt;
-  settings.gravity = Vec3(0, -g, 0);
+  settings.gravity = Vec3(0, 0, -g);
   const dem::Domain domain = test::box_of(grid);
-  std::vector<dem::Wall> walls = dem::box_walls(domain.lower, domain.upper, {true, false, true}, 0);
+  std::vector<dem::Wall> walls = dem::box_walls(domain.lower, domain.upper, {true, true, false}, 0);
   auto s = std::make_unique<dem::DemSystem>(types, std::vector<dem::Material>{beads}, walls, domain,
                                             dem::make_normal_model("hertz_damped"),
                                             dem::make_rotation_integrator("seelen_2016"), settings);
@@ -63,8 +66,9 @@ std::unique_ptr<dem::DemSystem> poured_bed(const flow::StaggeredGrid& grid, doub
   for (int l = 0; l < layers; ++l)
     for (int k = 0; k < per_row; ++k)
       for (int i = 0; i < per_row; ++i) {
-        const Vec3 x((i + 0.5) * spacing + shake(random), d + l * spacing + shake(random),
-                     (k + 0.5) * spacing + shake(random));
+        const double sideways = (i + 0.5) * spacing + shake(random);
+        const double height = d + l * spacing + shake(random);
+        const Vec3 x(sideways, (k + 0.5) * spacing + shake(random), height);
         s->particles.add(id++, 0, x, Vec3::Zero());
       }
   std::array<std::vector<double>, 3> faces;
@@ -76,30 +80,28 @@ std::unique_ptr<dem::DemSystem> poured_bed(const flow::StaggeredGrid& grid, doub
   return s;
 }
 
-// The plane averages of the pressure (kinematic) in the lowest and the highest cells, times rho.
-double pressure_drop(const flow::NavierStokes& flow) {
-  const flow::StaggeredGrid& grid = flow.grid();
-  const flow::OwnedField p(grid.dm(), flow.pressure_field());
-  const flow::IndexRange& o = grid.owned();
-  double sums[4] = {0, 0, 0, 0};
-  for (int k = o.begin[2]; k < o.end[2]; ++k)
-    for (int i = o.begin[0]; i < o.end[0]; ++i) {
-      if (o.begin[1] == 0) sums[0] += p(i, 0, k), sums[1] += 1;
-      if (o.end[1] == up) sums[2] += p(i, up - 1, k), sums[3] += 1;
-    }
-  MPI_Allreduce(MPI_IN_PLACE, sums, 4, MPI_DOUBLE, MPI_SUM, grid.comm());
-  const double span = grid.axis(1).centre(up - 1) - grid.axis(1).centre(0);
-  return rho_f * (sums[0] / sums[1] - sums[2] / sums[3] - g * span);  // less the gas's weight
+// The bed's height, its mean surface: twice the mean height of the centres, which lie evenly
+// between d/2 and H - d/2 in a packing from the distributor to H. The highest sphere's top is
+// also printed; one sphere resting on the surface moves it by up to d (between two pourings of
+// this bed it gave voidages of 0.451 and 0.468, and Ergun's U_mf moves 8% with them).
+struct BedHeight {
+  double mean_surface = 0, highest_top = 0;
+};
+
+BedHeight bed_height(const dem::DemSystem& dem) {
+  double sums[2] = {0, 0};
+  double top = 0;
+  for (std::size_t i = 0; i < dem.particles.size(); ++i) {
+    sums[0] += dem.particles.position[i].z(), sums[1] += 1;
+    top = std::max(top, dem.particles.position[i].z() + d / 2);
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &top, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return {2 * sums[0] / sums[1], top};
 }
 
-// The bed's height (the highest sphere's top) and voidage below it.
-std::pair<double, double> bed_height_and_voidage(const dem::DemSystem& dem, int spheres) {
-  double top = 0;
-  for (std::size_t i = 0; i < dem.particles.size(); ++i)
-    top = std::max(top, dem.particles.position[i].y() + d / 2);
-  MPI_Allreduce(MPI_IN_PLACE, &top, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-  const double area = across * h * across * h;
-  return {top, 1 - spheres * pi * d * d * d / 6 / (area * top)};
+double voidage_below(double height, int spheres) {
+  return 1 - spheres * pi * d * d * d / 6 / (across * h * across * h * height);
 }
 
 // Runs the bed at superficial velocity U for `duration`, the pressure drop averaged over the
@@ -112,9 +114,9 @@ double run_stage(dem::DemSystem& dem, double inflow, double duration, Model mode
   settings.viscosity = mu / rho_f;
   settings.time_step = 1e-4;
   settings.viscous = flow::FlowSettings::Viscous::explicit_ab2;
-  settings.body_force = Vec3(0, -g, 0);
+  settings.body_force = Vec3(0, 0, -g);
   CoupledFlow flow(grid, settings);
-  flow.set_velocity([&](const Vec3&) { return Vec3(0, inflow, 0); });
+  flow.set_velocity([&](const Vec3&) { return Vec3(0, 0, inflow); });
   std::vector<std::shared_ptr<const HydrodynamicModel>> models{std::make_shared<CorrelationLoads>(
       correlations::open_correlation("schiller-naumann"), PointParticleShape{.d_eq = d},
       FluidProperties{rho_f, mu}, false, correlations::make_voidage_law("ergun-wen-yu"))};
@@ -122,12 +124,13 @@ double run_stage(dem::DemSystem& dem, double inflow, double duration, Model mode
                                  make_interpolation("trilinear"), rho_f, 0.0);
   coupling.enable_volume_averaging(
       {.kernel_half_width = 2 * h, .minimum_voidage = 0.2, .model = model});
+  const BedStatistics bed(grid, rho_f, g, 0.5 * up * h, 0.99);
   const int steps = int(std::lround(duration / settings.time_step));
   double sum = 0;
   int samples = 0;
   for (int n = 0; n < steps; ++n) {
     coupling.step();
-    if (2 * n >= steps) sum += pressure_drop(flow), ++samples;
+    if (2 * n >= steps) sum += bed.read(flow, dem).pressure_drop, ++samples;
   }
   return sum / samples;
 }
@@ -143,12 +146,16 @@ TEST_P(MinimumFluidisation, PressureDropSweepGivesErgunsMinimumFluidisationVeloc
   auto dem = poured_bed(settle_grid, dem_dt);
   for (int n = 0; n < 25000; ++n) dem->step();  // 0.25 s: poured and at rest
   const int spheres = layers * per_row * per_row;
-  const auto [height, eps] = bed_height_and_voidage(*dem, spheres);
+  const BedHeight height = bed_height(*dem);
+  const double eps = voidage_below(height.mean_surface, spheres);
   const double area = across * h * across * h;
   const double weight = spheres * (rho_p - rho_f) * pi * d * d * d / 6 * g / area;  // Pa
   const double ke = dem->energies().translational;
-  std::printf("settled: height %.2f mm, voidage %.3f, weight %.1f Pa, kinetic energy %.1e J\n",
-              1e3 * height, eps, weight, ke);
+  std::printf(
+      "settled: height %.2f mm, voidage %.3f (to the highest top, %.2f mm: %.3f), weight %.1f "
+      "Pa, kinetic energy %.1e J\n",
+      1e3 * height.mean_surface, eps, 1e3 * height.highest_top,
+      voidage_below(height.highest_top, spheres), weight, ke);
 
   // The fixed bed's branch, then the plateau.
   const std::vector<double> fixed{0.15, 0.25, 0.35};
@@ -183,8 +190,10 @@ TEST_P(MinimumFluidisation, PressureDropSweepGivesErgunsMinimumFluidisationVeloc
       "(%+.1f%%)\n",
       model == Model::a ? "A" : "B", u_mf, eps, u_ergun, 100 * (u_mf / u_ergun - 1), u_wen_yu,
       100 * (u_mf / u_wen_yu - 1));
-  EXPECT_NEAR(u_mf / u_ergun, 1.0, 0.10);      // issue 8
-  EXPECT_NEAR(fluidised / weight, 1.0, 0.10);  // the fluidized bed carries its weight
+  EXPECT_NEAR(u_mf / u_ergun, 1.0, 0.10);  // issue 8
+  // A fluidized bed's pressure drop is its buoyant weight per area (Kunii & Levenspiel 1991, ch.
+  // 3), but for the beads the distributor holds: 5%, as in tests/cli/test_bed_validation.cpp.
+  EXPECT_NEAR(fluidised / weight, 1.0, 0.05);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, MinimumFluidisation, testing::Values(Model::a, Model::b),
