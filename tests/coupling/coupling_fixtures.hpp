@@ -1,5 +1,6 @@
 #pragma once
 // Helpers shared by the coupling tests.
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -17,6 +18,16 @@ inline bool in_my_cells(const flow::StaggeredGrid& grid, const Vec3& x) {
     mine &= x(d) >= grid.axis(d).face(grid.owned().begin[d]) &&
             x(d) < grid.axis(d).face(grid.owned().end[d]);
   return mine;
+}
+
+// A column of gas blown upward at `superficial` through its bottom (z) and out of its top,
+// periodic sideways: the bed's distributor without the bed case's walls. x and y must be
+// periodic axes.
+inline flow::StaggeredGrid upward_column(std::array<flow::Axis, 3> axes, double superficial) {
+  flow::Boundaries sides = flow::Boundaries::all_periodic();
+  sides.side[2][0] = flow::BoundaryCondition::inflow(Vec3(0, 0, superficial));
+  sides.side[2][1] = flow::BoundaryCondition::outflow(Vec3(0, 0, superficial));
+  return flow::StaggeredGrid(MPI_COMM_WORLD, std::move(axes), sides);
 }
 
 inline dem::Domain box_of(const flow::StaggeredGrid& grid) {

@@ -18,14 +18,10 @@ using Model = flow::NavierStokes::VolumeAveragedModel;
 class BedStatisticsModels : public testing::TestWithParam<Model> {};
 
 TEST_P(BedStatisticsModels, ReadsAUniformPressureGradientAtTheProbeAndTheDistributor) {
-  flow::Boundaries b = flow::Boundaries::all_periodic();
-  b.side[2][0] = flow::BoundaryCondition::inflow(Vec3(0, 0, 0.5));
-  b.side[2][1] = flow::BoundaryCondition::outflow(Vec3(0, 0, 0.5));
-  const flow::StaggeredGrid grid(
-      MPI_COMM_WORLD,
+  const flow::StaggeredGrid grid = test::upward_column(
       {flow::Axis::uniform(0, 0.03, 6, true), flow::Axis::uniform(0, 0.008, 2, true),
        flow::Axis::stretched(0, 0.2, 0.0, 0.1, 0.004, 1.1)},
-      b);
+      0.5);
   flow::NavierStokes flow(grid, {.viscosity = 1.5e-5, .time_step = 1e-4});
   flow.set_volume_averaged_model(GetParam());
   const double rho = 1.2, g = 9.81, G = 900;  // G: Pa/m per unit density (a bed's gradient)

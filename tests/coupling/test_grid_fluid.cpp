@@ -99,15 +99,11 @@ TEST(GridFluid, RecoversAUniformPressureGradientUpToTheWalls) {
 // everywhere, up to the plate and the outflow. Without the side's division by the voidage of the
 // cell next to it the beads in the lowest cells saw 0.3 to 0.6 m/s.
 TEST(GridFluid, GivesTheInterstitialVelocityUpToADistributor) {
-  flow::Boundaries b = flow::Boundaries::all_periodic();
   const double superficial = 0.3, voidage = 0.5;
-  b.side[2][0] = flow::BoundaryCondition::inflow(Vec3(0, 0, superficial));
-  b.side[2][1] = flow::BoundaryCondition::outflow(Vec3(0, 0, superficial));
-  const flow::StaggeredGrid grid(
-      MPI_COMM_WORLD,
-      {flow::Axis::uniform(0, 1, 4, true), flow::Axis::uniform(0, 1, 4, true),
-       flow::Axis::stretched(0, 1, 0.3, 0.7, 0.08, 1.2)},
-      b);
+  const flow::StaggeredGrid grid =
+      test::upward_column({flow::Axis::uniform(0, 1, 4, true), flow::Axis::uniform(0, 1, 4, true),
+                           flow::Axis::stretched(0, 1, 0.3, 0.7, 0.08, 1.2)},
+                          superficial);
   flow::NavierStokes flow(grid, {.viscosity = 1e-3, .time_step = 1e-3});
   // The sides hold the flux (set_velocity gives boundary faces the side's value).
   flow.set_velocity([&](const Vec3&) { return Vec3(0, 0, superficial / voidage); });

@@ -36,14 +36,10 @@ constexpr int across = 8, up = 24;       // 16 x 48 x 16 mm
 constexpr int per_row = 9, layers = 15;  // 1215 spheres
 
 flow::StaggeredGrid bed_grid(double inflow) {
-  flow::Boundaries sides = flow::Boundaries::all_periodic();
-  sides.side[2][0] = flow::BoundaryCondition::inflow(Vec3(0, 0, inflow));
-  sides.side[2][1] = flow::BoundaryCondition::outflow(Vec3(0, 0, inflow));
-  return flow::StaggeredGrid(
-      MPI_COMM_WORLD,
+  return test::upward_column(
       {flow::Axis::uniform(0, across * h, across, true),
        flow::Axis::uniform(0, across * h, across, true), flow::Axis::uniform(0, up * h, up, false)},
-      sides);
+      inflow);
 }
 
 // Spheres on a loose, shaken lattice, then settled onto the distributor (a wall for the DEM).
