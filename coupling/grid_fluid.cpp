@@ -9,11 +9,13 @@ namespace {
 // gradient near the wall is the first cells' and not zero, as the flow solver's ghosts (a copy
 // of the first cell) would make it. The projection needs no pressure condition at a wall: the
 // zero-gradient copy is the solver's convention, not the gas's state. Next to a distributor it
-// matters: the gas's pressure falls as steeply through the bed's lowest beads as above them, and
-// with the copy the beads in the lowest half-cell lost the pressure-gradient force that carries
-// about (1 - eps) of their weight (model A). The ghosts of a non-periodic side lie on the wall
-// itself (flow::StaggeredGrid::node), so the value there is the line's at the wall. The sides
-// are filled direction by direction, so an edge's ghost continues its neighbours' ghosts.
+// matters: the gas's pressure falls through the bed's lowest beads, and with the copy the beads
+// in the lowest half-cell lost the pressure-gradient force that carries about (1 - eps) of their
+// weight (model A). The line overstates it for them, who sit looser than the beads above, and the
+// gas's balance, which begins at the lowest centres, does not return it: 4.7% of a fixed bed's
+// drop (docs/coupling.md, "Models A and B at the distributor"). The ghosts of a non-periodic side
+// lie on the wall itself (flow::StaggeredGrid::node), so the value there is the line's at the wall.
+// The sides are filled direction by direction, so an edge's ghost continues its neighbours' ghosts.
 void extrapolate_to_walls(const flow::StaggeredGrid& grid, flow::LocalField& field) {
   const flow::IndexRange& o = grid.owned();
   const flow::IndexRange& g = grid.ghosted();

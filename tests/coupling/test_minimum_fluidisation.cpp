@@ -20,8 +20,10 @@
 #include "core/shapes/primitives.hpp"
 #include "correlations/correlation.hpp"
 #include "correlations/voidage/voidage_law.hpp"
+#include "coupling/bed_momentum_balance.hpp"
 #include "coupling/bed_statistics.hpp"
 #include "coupling/forces/correlation_loads.hpp"
+#include "coupling/grid_fluid.hpp"
 #include "coupling/point_particle_coupling.hpp"
 #include "flow/field_access.hpp"
 #include "tests/coupling/coupling_fixtures.hpp"
@@ -100,11 +102,45 @@ double voidage_below(double height, int spheres) {
   return 1 - spheres * pi * d * d * d / 6 / (across * h * across * h * height);
 }
 
-// Runs the bed at superficial velocity U for `duration`, the pressure drop averaged over the
-// second half.
+// The particles' upward force from the gas (less Archimedes' upthrust) per area, in the two
+// models' forms of the loads, from one gas field: model A's f_d - V_p grad p, model B's f_d / eps
+// (coupling/particle_loads.hpp); in all the bed and in its lowest two cells (4 mm).
+struct ForceForms {
+  double model_a = 0, model_b = 0, model_a_low = 0, model_b_low = 0;
+};
+
+ForceForms force_forms(const CoupledFlow& flow, const dem::DemSystem& dem,
+                       const HydrodynamicModel& loads_model) {
+  const auto scheme = make_interpolation("trilinear");
+  const GridFluid fluid(flow, *scheme, rho_f, flow.voidage());
+  correlations::RangeCounters counters;
+  const double upthrust = rho_f * pi * d * d * d / 6 * g;
+  double sums[4] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < dem.particles.size(); ++i) {
+    const FluidAtParticle at = fluid.at(dem.particles.position[i]);
+    const HydrodynamicLoads l = loads_model.loads(
+        at, ParticleMotion{.orientation = dem.particles.orientation[i]}, counters);
+    const double a = l.drag.z() + l.pressure.z() - upthrust, b = l.drag.z() / at.voidage;
+    sums[0] += a, sums[1] += b;
+    if (dem.particles.position[i].z() < 2 * h) sums[2] += a, sums[3] += b;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sums, 4, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  const double area = across * h * across * h;
+  return {sums[0] / area, sums[1] / area, sums[2] / area, sums[3] / area};
+}
+
+// One stage's means over its second half: the pressure drop the bed reports, and the gas's share
+// of the particles' momentum balance (coupling/bed_momentum_balance.hpp), both per area (Pa);
+// and the two force forms at its end.
+struct Stage {
+  double drop = 0, gas = 0;
+  ForceForms forms;
+};
+
 using Model = flow::NavierStokes::VolumeAveragedModel;
 
-double run_stage(dem::DemSystem& dem, double inflow, double duration, Model model) {
+// Runs the bed at superficial velocity U for `duration`.
+Stage run_stage(dem::DemSystem& dem, double inflow, double duration, Model model, double weight) {
   const auto grid = bed_grid(inflow);
   flow::FlowSettings settings;
   settings.viscosity = mu / rho_f;
@@ -113,10 +149,10 @@ double run_stage(dem::DemSystem& dem, double inflow, double duration, Model mode
   settings.body_force = Vec3(0, 0, -g);
   CoupledFlow flow(grid, settings);
   flow.set_velocity([&](const Vec3&) { return Vec3(0, 0, inflow); });
-  std::vector<std::shared_ptr<const HydrodynamicModel>> models{std::make_shared<CorrelationLoads>(
+  const auto loads_model = std::make_shared<CorrelationLoads>(
       correlations::open_correlation("schiller-naumann"), PointParticleShape{.d_eq = d},
-      FluidProperties{rho_f, mu}, false, correlations::make_voidage_law("ergun-wen-yu"))};
-  PointParticleCoupling coupling(flow, dem, models, CouplingMode::four_way,
+      FluidProperties{rho_f, mu}, false, correlations::make_voidage_law("ergun-wen-yu"));
+  PointParticleCoupling coupling(flow, dem, {loads_model}, CouplingMode::four_way,
                                  make_interpolation("trilinear"), rho_f, 0.0);
   coupling.enable_volume_averaging(
       {.kernel_half_width = 2 * h, .minimum_voidage = 0.2, .model = model});
@@ -124,11 +160,14 @@ double run_stage(dem::DemSystem& dem, double inflow, double duration, Model mode
   const int steps = int(std::lround(duration / settings.time_step));
   double sum = 0;
   int samples = 0;
+  std::unique_ptr<BedMomentumBalance> balance;
   for (int n = 0; n < steps; ++n) {
     coupling.step();
-    if (2 * n >= steps) sum += bed.read(flow, dem).pressure_drop, ++samples;
+    if (2 * n < steps) continue;
+    if (!balance) balance = std::make_unique<BedMomentumBalance>(dem, across * h * across * h);
+    sum += bed.read(flow, dem).pressure_drop, ++samples;
   }
-  return sum / samples;
+  return {sum / samples, balance->read(dem, weight).gas, force_forms(flow, dem, *loads_model)};
 }
 
 // In both of Zhou et al. 2010's momentum forms (their fixed and fluidized beds agree in steady
@@ -157,9 +196,23 @@ TEST_P(MinimumFluidisation, PressureDropSweepGivesErgunsMinimumFluidisationVeloc
   const std::vector<double> fixed{0.15, 0.25, 0.35};
   std::vector<double> drop;
   for (double u : fixed) {
-    drop.push_back(run_stage(*dem, u, 0.05, model));
-    std::printf("U %.2f m/s: dp %.1f Pa (%.3f of the weight)\n", u, drop.back(),
-                drop.back() / weight);
+    const Stage stage = run_stage(*dem, u, 0.05, model, weight);
+    drop.push_back(stage.drop);
+    const ForceForms& f = stage.forms;
+    std::printf(
+        "U %.2f m/s: dp %.1f Pa (%.4f of the weight); the gas's share of the particles' balance "
+        "%.4f; their force in model A's form %.4f, in B's %.4f (in the lowest 4 mm %.4f, %.4f)\n",
+        u, stage.drop, stage.drop / weight, stage.gas / weight, f.model_a / weight,
+        f.model_b / weight, f.model_a_low / weight, f.model_b_low / weight);
+    // Model B's particles receive what the gas loses: its pressure drop from the lowest centres
+    // (bed_statistics.cpp) is their force, to the time average's noise (measured 0.0-0.2%).
+    // Model A's particles below the lowest centres feel the pressure gradient continued to the
+    // distributor (grid_fluid.cpp), where the gas has no momentum equation: their force exceeds
+    // the gas's loss, and model A's reading is 2.5% above it (docs/coupling.md, "Models A and B
+    // at the distributor"). Printed, not held.
+    if (model == Model::b) {
+      EXPECT_NEAR(stage.drop / stage.gas, 1.0, 0.005);
+    }
   }
   // Least squares of dp = a U + b U^2 through the three points.
   double s22 = 0, s23 = 0, s33 = 0, r2 = 0, r3 = 0;
@@ -171,8 +224,12 @@ TEST_P(MinimumFluidisation, PressureDropSweepGivesErgunsMinimumFluidisationVeloc
   const double det = s22 * s33 - s23 * s23;
   const double a = (r2 * s33 - r3 * s23) / det, b = (s22 * r3 - s23 * r2) / det;
   const double u_mf = (-a + std::sqrt(a * a + 4 * b * weight)) / (2 * b);
-  const double fluidised = run_stage(*dem, 0.8, 0.3, model);
-  std::printf("U 0.80 m/s: dp %.1f Pa (%.3f of the weight)\n", fluidised, fluidised / weight);
+  const Stage plateau = run_stage(*dem, 0.8, 0.3, model, weight);
+  const double fluidised = plateau.drop;
+  std::printf(
+      "U 0.80 m/s: dp %.1f Pa (%.4f of the weight); the gas's share of the particles' balance "
+      "%.4f\n",
+      fluidised, fluidised / weight, plateau.gas / weight);
 
   // Ergun at the bed's voidage: A U + B U^2 = (1 - eps) (rho_p - rho) g.
   const double A = 150 * mu * (1 - eps) * (1 - eps) / (eps * eps * eps * d * d),
