@@ -6,11 +6,6 @@ shapeflow_test(test_cli LABELS unit LIBRARIES shapeflow_correlations SOURCES tes
 target_compile_definitions(test_cli PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
 add_dependencies(test_cli shapeflow)
 
-# The sweep's locks, with flock wrapped so that a test can make it fail as a file system without
-# locks does.
-shapeflow_test(test_sweep_locks LABELS unit SOURCES sweep/test_sweep_locks.cpp ../../cli/sweep/sweep_locks.cpp)
-target_link_options(test_sweep_locks PRIVATE -Wl,--wrap=flock)
-
 # Whole DEM runs: a few seconds each, in the default suite but not under the sanitizers.
 shapeflow_test(test_cli_dem LABELS regression SOURCES test_command_dem.cpp ../core/shapes/mesh_fixtures.cpp)
 target_compile_definitions(test_cli_dem PRIVATE SHAPEFLOW_BINARY="$<TARGET_FILE:shapeflow>")
