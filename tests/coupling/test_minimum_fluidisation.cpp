@@ -33,9 +33,10 @@ namespace {
 
 constexpr double rho_f = 1.2, mu = 1.8e-5, g = 9.81;
 constexpr double d = 1.545e-3, rho_p = 1150;
-constexpr double h = 2e-3;               // cells; the kernel two of them
-constexpr int across = 8, up = 24;       // 16 x 48 x 16 mm
-constexpr int per_row = 9, layers = 15;  // 1215 spheres
+constexpr double h = 2e-3;                        // cells; the kernel two of them
+constexpr int across = 8, up = 24;                // 16 x 48 x 16 mm
+constexpr int per_row = 9, layers = 15;           // 1215 spheres
+constexpr double area = across * h * across * h;  // the distributor's
 
 flow::StaggeredGrid bed_grid(double inflow) {
   return test::upward_column(
@@ -99,7 +100,7 @@ BedHeight bed_height(const dem::DemSystem& dem) {
 }
 
 double voidage_below(double height, int spheres) {
-  return 1 - spheres * pi * d * d * d / 6 / (across * h * across * h * height);
+  return 1 - spheres * pi * d * d * d / 6 / (area * height);
 }
 
 // The particles' upward force from the gas (less Archimedes' upthrust) per area, in the two
@@ -125,7 +126,6 @@ ForceForms force_forms(const CoupledFlow& flow, const dem::DemSystem& dem,
     if (dem.particles.position[i].z() < 2 * h) sums[2] += a, sums[3] += b;
   }
   MPI_Allreduce(MPI_IN_PLACE, sums, 4, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-  const double area = across * h * across * h;
   return {sums[0] / area, sums[1] / area, sums[2] / area, sums[3] / area};
 }
 
@@ -158,16 +158,16 @@ Stage run_stage(dem::DemSystem& dem, double inflow, double duration, Model model
       {.kernel_half_width = 2 * h, .minimum_voidage = 0.2, .model = model});
   const BedStatistics bed(grid, rho_f, g, 0.5 * up * h, 0.99);
   const int steps = int(std::lround(duration / settings.time_step));
+  const int first_sample = (steps + 1) / 2;  // the second half
+  for (int n = 0; n < first_sample; ++n) coupling.step();
+  BedMomentumBalance balance(dem, area);  // over the steps whose pressure drops are sampled
   double sum = 0;
-  int samples = 0;
-  std::unique_ptr<BedMomentumBalance> balance;
-  for (int n = 0; n < steps; ++n) {
+  for (int n = first_sample; n < steps; ++n) {
     coupling.step();
-    if (2 * n < steps) continue;
-    if (!balance) balance = std::make_unique<BedMomentumBalance>(dem, across * h * across * h);
-    sum += bed.read(flow, dem).pressure_drop, ++samples;
+    sum += bed.read(flow, dem).pressure_drop;
   }
-  return {sum / samples, balance->read(dem, weight).gas, force_forms(flow, dem, *loads_model)};
+  return {sum / (steps - first_sample), balance.read(dem, weight).gas,
+          force_forms(flow, dem, *loads_model)};
 }
 
 // In both of Zhou et al. 2010's momentum forms (their fixed and fluidized beds agree in steady
@@ -183,7 +183,6 @@ TEST_P(MinimumFluidisation, PressureDropSweepGivesErgunsMinimumFluidisationVeloc
   const int spheres = layers * per_row * per_row;
   const BedHeight height = bed_height(*dem);
   const double eps = voidage_below(height.mean_surface, spheres);
-  const double area = across * h * across * h;
   const double weight = spheres * (rho_p - rho_f) * pi * d * d * d / 6 * g / area;  // Pa
   const double ke = dem->energies().translational;
   std::printf(
