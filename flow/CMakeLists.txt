@@ -11,6 +11,7 @@ add_library(shapeflow_flow
   les/smagorinsky.cpp
   les/subgrid_stress.cpp
   channel_case.cpp
+  krylov_solve.cpp
   navier_stokes.cpp
   outflow.cpp
   diagnostics.cpp

@@ -1,9 +1,9 @@
 #include "flow/navier_stokes.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -14,6 +14,7 @@
 #include "flow/direct_solver.hpp"
 #include "flow/field_access.hpp"
 #include "flow/grid_loops.hpp"
+#include "flow/krylov_solve.hpp"
 #include "flow/laplacian.hpp"
 
 namespace shapeflow::flow {
@@ -54,28 +55,12 @@ SolveReport direct_solve(DirectSolver& solver, Mat matrix, Vec rhs, Vec solution
   return report;
 }
 
-SolveReport solve(KSP ksp, Vec rhs, Vec solution, const char* what, long step) {
-  PETSC_CHECK(KSPSolve(ksp, rhs, solution));
-  KSPConvergedReason reason;
-  PETSC_CHECK(KSPGetConvergedReason(ksp, &reason));
-  SolveReport report;
-  PetscInt iterations;
-  PETSC_CHECK(KSPGetIterationNumber(ksp, &iterations));
-  PETSC_CHECK(KSPGetResidualNorm(ksp, &report.residual));
-  report.iterations = int(iterations);
-  if (reason < 0) {
-    char residual[32];
-    std::snprintf(residual, sizeof residual, "%.3e", report.residual);
-    std::string hint;
-    if (reason == KSP_DIVERGED_INDEFINITE_PC)
-      hint =
-          "; at a tolerance near rounding the AMG preconditioner of the singular pressure "
-          "system loses symmetry: loosen -poisson_ksp_rtol";
-    throw Error(std::string("step ") + std::to_string(step) + ": the " + what +
-                " solve diverged (" + KSPConvergedReasons[reason] + ") after " +
-                std::to_string(iterations) + " iterations, residual " + residual + hint);
-  }
-  return report;
+void warn_of_fallback(const SolveReport& report, const char* what, long step, double time) {
+  if (report.cg_breakdown.empty()) return;
+  spdlog::warn(
+      "step {} (t = {:.6g} s): CG broke down in the {} solve ({}); GMRES redid it in {} "
+      "iterations (residual {:.3e}) and solves this system from now on",
+      step, time, what, report.cg_breakdown, report.iterations, report.residual);
 }
 }  // namespace
 
@@ -470,7 +455,8 @@ void NavierStokes::predict() {
     velocity_reports_[c] =
         direct_velocity_[c]
             ? direct_solve(*direct_velocity_[c], momentum_[c], rhs_[c], velocity_[c], work_)
-            : solve(momentum_solver_[c], rhs_[c], velocity_[c], "velocity", steps_);
+            : checked_solve(momentum_solver_[c], rhs_[c], velocity_[c], "velocity", steps_);
+    warn_of_fallback(velocity_reports_[c], "velocity", steps_, time_);
   }
   const double implicit_started = MPI_Wtime();
   apply_implicit_forcing();
@@ -522,7 +508,8 @@ void NavierStokes::project() {
   const double poisson_started = MPI_Wtime();
   poisson_ = direct_poisson_
                  ? direct_solve(*direct_poisson_, poisson_matrix_, poisson_rhs_, phi_, work_)
-                 : solve(poisson_solver_, poisson_rhs_, phi_, "pressure", steps_);
+                 : checked_solve(poisson_solver_, poisson_rhs_, phi_, "pressure", steps_);
+  warn_of_fallback(poisson_, "pressure", steps_, time_);
   timings_.poisson += MPI_Wtime() - poisson_started;
   timings_.poisson_iterations += poisson_.iterations;
   {

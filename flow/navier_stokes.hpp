@@ -20,6 +20,7 @@
 
 #include "core/math.hpp"
 #include "core/runtime/petsc_handles.hpp"
+#include "flow/krylov_solve.hpp"
 #include "flow/les/subgrid_model.hpp"
 #include "flow/les/subgrid_stress.hpp"
 #include "flow/staggered_grid.hpp"
@@ -54,11 +55,6 @@ struct FlowSettings {
   double upwinding = 0;
   // The LES sub-grid model (flow/les/): "none" is DNS. Its stress is explicit, with convection.
   SubgridSettings subgrid = SubgridSettings{};
-};
-
-struct SolveReport {
-  int iterations = 0;
-  double residual = 0;
 };
 
 // Wall-clock seconds spent per stage, summed over the steps (MPI_Wtime on this rank).

@@ -7,7 +7,8 @@ shapeflow_test(test_flow_unit LABELS unit RANKS 1 LIBRARIES shapeflow_flow SOURC
   test_channel_statistics.cpp
   test_channel_case.cpp
   test_field_output.cpp
-  test_direct_solver.cpp)
+  test_direct_solver.cpp
+  test_krylov_solve.cpp)
 
 shapeflow_test(test_flow_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_flow SOURCES
   test_navier_stokes_mpi.cpp
@@ -16,6 +17,7 @@ shapeflow_test(test_flow_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_flow SOURCE
   test_channel_statistics.cpp
   test_channel_case.cpp
   test_field_output.cpp
-  test_direct_solver.cpp)
+  test_direct_solver.cpp
+  test_krylov_solve.cpp)
 
 shapeflow_test(test_flow_axis LABELS unit LIBRARIES shapeflow_flow SOURCES test_axis.cpp)

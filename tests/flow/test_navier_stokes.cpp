@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 #include <petscsys.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "core/error.hpp"
 #include "flow/field_access.hpp"
@@ -232,6 +235,81 @@ TEST_F(FlowTest, UnstableRunStopsWithStepPlaceAndCause) {
     EXPECT_NE(what.find(" at ("), std::string::npos);
     EXPECT_NE(what.find("unstable"), std::string::npos);
   }
+}
+
+// Five steps of a flow through a duct stretched towards its walls (BoomerAMG, not PFMG, on CG);
+// with `indefinite`, BoomerAMG's smoother is symmetric SOR/Jacobi at an outer weight of 2.2,
+// beyond the 2 up to which SSOR is positive definite (Saad 2003, section 4.1), so that CG breaks
+// down. The gathered velocity, and how many of the steps CG broke down in.
+struct DuctRun {
+  std::array<std::vector<double>, 3> velocity;
+  int breakdowns = 0;
+  double largest_divergence = 0;
+};
+
+DuctRun duct_steps(bool indefinite) {
+  Boundaries b = Boundaries::all_periodic();
+  for (int d : {1, 2})
+    for (int side : {0, 1}) b.side[d][side] = BoundaryCondition::wall();
+  const StaggeredGrid grid(
+      PETSC_COMM_SELF,
+      {Axis::uniform(0, 2 * pi, 12, true), Axis::stretched(0, 2, 0.6, 1.4, 0.1, 1.2),
+       Axis::stretched(0, 2, 0.6, 1.4, 0.1, 1.2)},
+      b);
+  PetscOptionsSetValue(nullptr, "-poisson_solver", "krylov");
+  // CG with the default Chebyshev smoother can itself turn indefinite near 1e-11 on stretched
+  // grids (tests/flow/test_direct_solver.cpp): 1e-10 keeps the reference run on CG.
+  PetscOptionsSetValue(nullptr, "-poisson_ksp_rtol", "1e-10");
+  if (indefinite) {
+    PetscOptionsSetValue(nullptr, "-poisson_pc_hypre_boomeramg_relax_type_all",
+                         "symmetric-SOR/Jacobi");
+    PetscOptionsSetValue(nullptr, "-poisson_pc_hypre_boomeramg_outer_relax_weight_all", "2.2");
+  }
+  DuctRun r;
+  {
+    NavierStokes flow(grid, {.viscosity = 0.5, .time_step = 0.02, .body_force = Vec3(1, 0, 0)});
+    flow.set_velocity([](const Vec3& x) {
+      return Vec3(1 + 0.2 * std::sin(x.z()) * std::cos(2 * x.x()),
+                  0.1 * std::sin(x.x()) * std::sin(x.y()), 0.1 * std::cos(x.x() + x.z()));
+    });
+    for (int s = 0; s < 5; ++s) {
+      flow.step();
+      r.breakdowns += !flow.poisson_report().cg_breakdown.empty();
+    }
+    r.largest_divergence = flow.largest_divergence();
+    for (int c = 0; c < 3; ++c) {
+      const PetscScalar* values;
+      PetscInt n;
+      VecGetLocalSize(flow.velocity(c), &n);
+      VecGetArrayRead(flow.velocity(c), &values);
+      r.velocity[c].assign(values, values + n);
+      VecRestoreArrayRead(flow.velocity(c), &values);
+    }
+  }
+  for (const char* option :
+       {"-poisson_solver", "-poisson_ksp_rtol", "-poisson_pc_hypre_boomeramg_relax_type_all",
+        "-poisson_pc_hypre_boomeramg_outer_relax_weight_all"})
+    PetscOptionsClearValue(nullptr, option);
+  return r;
+}
+
+// A CG breakdown in the pressure solve does not stop the run (flow/krylov_solve.hpp): GMRES redoes
+// that step's solve and every later one, and the flow is the one CG gives with a definite
+// preconditioner, to the solvers' tolerance.
+TEST_F(FlowTest, PressureSolveGoesOnByGmresWhereCgBreaksDown) {
+  const DuctRun reference = duct_steps(false), recovered = duct_steps(true);
+  EXPECT_EQ(reference.breakdowns, 0);
+  EXPECT_EQ(recovered.breakdowns, 1);  // reported once: GMRES solves the later steps
+  double largest = 0;
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t i = 0; i < reference.velocity[c].size(); ++i)
+      largest = std::max(largest, std::abs(reference.velocity[c][i] - recovered.velocity[c][i]));
+  std::printf(
+      "duct: GMRES after CG's breakdown against CG: largest velocity difference %.2e, "
+      "|div u| %.1e\n",
+      largest, recovered.largest_divergence);
+  EXPECT_LT(largest, 1e-9);  // O(1) velocity, both pressure solves at rtol 1e-10 (7.6e-12)
+  EXPECT_LT(recovered.largest_divergence, 1e-9);
 }
 
 TEST(Boundaries, RefuseOneSidedPeriodicityAndMovingWallNormals) {
