@@ -1,11 +1,11 @@
-// The checked Krylov solve: a CG solve whose preconditioner is not positive definite breaks down
-// (KSP_DIVERGED_INDEFINITE_PC, Hestenes-Stiefel's recurrence needs (r, M^-1 r) > 0) and is redone
-// by GMRES, which needs no definiteness (Saad 2003, section 9.3), to the same tolerance; other
-// failures are errors that say what failed. The system is the 1D Dirichlet Laplacian, symmetric
-// positive definite, its exact solution known; the indefinite preconditioner is Jacobi with the
-// signs of half the unknowns turned. PETSc's CG sees it when (r, M^-1 r) changes sign between
-// iterations (a definite one of either sign would not stop it). Built into the serial and 2-rank
-// flow tests.
+// The checked Krylov solve: a CG solve whose preconditioner is indefinite breaks down
+// (KSP_DIVERGED_INDEFINITE_PC: Hestenes-Stiefel's recurrence needs (r, M^-1 r) of one sign) and is
+// redone by GMRES, which needs no definiteness (Saad 2003, section 9.3), to the same tolerance;
+// other failures are errors that say what failed. The system is the 1D Dirichlet Laplacian,
+// symmetric positive definite, its exact solution known; the indefinite preconditioner is Jacobi
+// with the signs of half the unknowns turned. PETSc's CG sees it when (r, M^-1 r) changes sign
+// between iterations (a definite one of either sign would not stop it). Built into the serial and
+// 2-rank flow tests.
 #include <gtest/gtest.h>
 #include <petscksp.h>
 
