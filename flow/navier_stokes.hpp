@@ -6,7 +6,8 @@
 //             component, GMRES + Jacobi, or the direct solver of direct_solver.hpp where the
 //             viscous number makes Jacobi slow),
 //   project   lap(phi) = div(u*) / dt        (the direct solver where a direction is not
-//                                             periodic, else CG + multigrid),
+//                                             periodic, else CG + multigrid;
+//                                             GMRES once CG breaks down: krylov_solve.hpp),
 //   correct   u^(n+1) = u* - dt grad(phi),   p^(n+1) = p^n + phi.
 // The first step takes N^(n-1) = N^n. Pressures are kinematic (p / rho). Solver settings come from
 // the PETSc options database under the prefixes velocity_ and poisson_
