@@ -55,8 +55,12 @@ SolveReport direct_solve(DirectSolver& solver, Mat matrix, Vec rhs, Vec solution
   return report;
 }
 
-void warn_of_fallback(const SolveReport& report, const char* what, long step, double time) {
-  if (report.cg_breakdown.empty()) return;
+// Every rank sees the collective breakdown; one line in the log is enough.
+void warn_of_fallback(MPI_Comm comm, const SolveReport& report, const char* what, long step,
+                      double time) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (report.cg_breakdown.empty() || rank != 0) return;
   spdlog::warn(
       "step {} (t = {:.6g} s): CG broke down in the {} solve ({}); GMRES redid it in {} "
       "iterations (residual {:.3e}) and solves this system from now on",
@@ -456,7 +460,7 @@ void NavierStokes::predict() {
         direct_velocity_[c]
             ? direct_solve(*direct_velocity_[c], momentum_[c], rhs_[c], velocity_[c], work_)
             : checked_solve(momentum_solver_[c], rhs_[c], velocity_[c], "velocity", steps_);
-    warn_of_fallback(velocity_reports_[c], "velocity", steps_, time_);
+    warn_of_fallback(grid_.comm(), velocity_reports_[c], "velocity", steps_, time_);
   }
   const double implicit_started = MPI_Wtime();
   apply_implicit_forcing();
@@ -509,7 +513,7 @@ void NavierStokes::project() {
   poisson_ = direct_poisson_
                  ? direct_solve(*direct_poisson_, poisson_matrix_, poisson_rhs_, phi_, work_)
                  : checked_solve(poisson_solver_, poisson_rhs_, phi_, "pressure", steps_);
-  warn_of_fallback(poisson_, "pressure", steps_, time_);
+  warn_of_fallback(grid_.comm(), poisson_, "pressure", steps_, time_);
   timings_.poisson += MPI_Wtime() - poisson_started;
   timings_.poisson_iterations += poisson_.iterations;
   {
