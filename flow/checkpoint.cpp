@@ -7,6 +7,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "core/error.hpp"
 #include "core/io/hdf5_file.hpp"
@@ -33,11 +34,19 @@ struct SideLayout {
 std::string side_name(int d, int side) {
   return "/side_" + std::to_string(d) + "_" + std::to_string(side);
 }
+
+const std::string pressure_on_gmres_key = "pressure_solve_on_gmres";
+std::string velocity_on_gmres_key(int c) {
+  return "velocity_solve_on_gmres_" + std::to_string(c);
+}
 }  // namespace
 
 void NavierStokes::write_state(Hdf5Writer& h5) const {
   h5.attribute("time", time_);
   h5.attribute("steps", double(steps_));
+  h5.attribute(pressure_on_gmres_key, pressure_on_gmres_ ? 1.0 : 0.0);
+  for (int c = 0; c < 3; ++c)
+    h5.attribute(velocity_on_gmres_key(c), velocity_on_gmres_[c] ? 1.0 : 0.0);
   int rank;
   MPI_Comm_rank(grid_.comm(), &rank);
   for (int d = 0; d < 3; ++d) {
@@ -96,6 +105,11 @@ void NavierStokes::write_state(Hdf5Writer& h5) const {
 }
 
 void NavierStokes::read_state(const std::filesystem::path& file) {
+  read_fields(file);
+  resume_fallbacks(file);
+}
+
+void NavierStokes::read_fields(const std::filesystem::path& file) {
   for (int d = 0; d < 3; ++d)
     if (std::lround(read_hdf5_attribute(file, "cells_" + std::to_string(d))) != grid_.cells(d))
       throw InputError(fmt::format(
@@ -139,9 +153,33 @@ void NavierStokes::read_state(const std::filesystem::path& file) {
     }
 }
 
+// Checkpoints before 2026-12-24 lack the keys: their runs had no fallback, and stopped where CG
+// broke down.
+void NavierStokes::resume_fallbacks(const std::filesystem::path& file) {
+  int rank;
+  MPI_Comm_rank(grid_.comm(), &rank);
+  auto resume = [&](KSP ksp, const std::string& key, const char* what, bool& on_gmres) {
+    if (read_hdf5_attribute_or(file, key, 0) == 0 || !ksp) return;
+    PetscBool cg = PETSC_FALSE;
+    PETSC_CHECK(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(ksp), KSPCG, &cg));
+    if (!cg) return;  // a method chosen for the resumed run stays
+    PETSC_CHECK(KSPSetType(ksp, KSPGMRES));
+    on_gmres = true;
+    if (rank == 0)
+      spdlog::info("{}: CG had broken down in the {} solve; GMRES solves it in this run too",
+                   file.string(), what);
+  };
+  resume(direct_poisson_ ? nullptr : poisson_solver_.get(), pressure_on_gmres_key, "pressure",
+         pressure_on_gmres_);
+  for (int c = 0; c < 3; ++c)
+    resume(direct_velocity_[c] ? nullptr : momentum_solver_[c].get(), velocity_on_gmres_key(c),
+           "velocity", velocity_on_gmres_[c]);
+}
+
+// A warm start is another run: its solvers start as its case sets them.
 void NavierStokes::start_from(const std::filesystem::path& file) {
   if (checkpoint_on_this_grid(file))
-    NavierStokes::read_state(file);
+    read_fields(file);
   else
     start_interpolated_from(file);
   time_ = 0;

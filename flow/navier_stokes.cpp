@@ -460,6 +460,7 @@ void NavierStokes::predict() {
         direct_velocity_[c]
             ? direct_solve(*direct_velocity_[c], momentum_[c], rhs_[c], velocity_[c], work_)
             : checked_solve(momentum_solver_[c], rhs_[c], velocity_[c], "velocity", steps_);
+    velocity_on_gmres_[c] |= !velocity_reports_[c].cg_breakdown.empty();
     warn_of_fallback(grid_.comm(), velocity_reports_[c], "velocity", steps_, time_);
   }
   const double implicit_started = MPI_Wtime();
@@ -513,6 +514,7 @@ void NavierStokes::project() {
   poisson_ = direct_poisson_
                  ? direct_solve(*direct_poisson_, poisson_matrix_, poisson_rhs_, phi_, work_)
                  : checked_solve(poisson_solver_, poisson_rhs_, phi_, "pressure", steps_);
+  pressure_on_gmres_ |= !poisson_.cg_breakdown.empty();
   warn_of_fallback(grid_.comm(), poisson_, "pressure", steps_, time_);
   timings_.poisson += MPI_Wtime() - poisson_started;
   timings_.poisson_iterations += poisson_.iterations;

@@ -90,6 +90,8 @@ class NavierStokes {
   long step_count() const { return steps_; }
   const SolveReport& poisson_report() const { return poisson_; }
   const std::array<SolveReport, 3>& velocity_reports() const { return velocity_reports_; }
+  // Whether the pressure solve is on GMRES since CG broke down, in this run or the one it resumes.
+  bool pressure_solve_on_gmres() const { return pressure_on_gmres_; }
   const StepTimings& timings() const { return timings_; }
   // The x acceleration that drives the flow: the body force, or at constant mass flux the mean
   // pressure gradient (over rho) that holds it, as estimated after the last step (in a channel of
@@ -115,9 +117,10 @@ class NavierStokes {
   // file, and an XDMF file of the same name beside it, with the case text as an attribute (for
   // plots). Collective (flow/field_output.cpp).
   void write_fields(const std::filesystem::path& h5_path, const std::string& case_text = "") const;
-  // Checkpoints (flow/checkpoint.cpp): the state the next step reads, by global index. Solvers
-  // with state of their own (ibm/) add it. Both collective; read_state throws when the file's
-  // grid is not this one.
+  // Checkpoints (flow/checkpoint.cpp): the state the next step reads, by global index, and which
+  // systems' CG has broken down (their solvers stay GMRES in the resumed run too). Solvers with
+  // state of their own (ibm/) add it. Both collective; read_state throws when the file's grid is
+  // not this one.
   virtual void write_state(Hdf5Writer& h5) const;
   virtual void read_state(const std::filesystem::path& file);
   // A warm start: the velocity and pressure of another run's checkpoint, with the clock at zero so
@@ -191,6 +194,10 @@ class NavierStokes {
   // Sets the normal velocity on side `side` of direction d to value(x) at each of its faces.
   void set_side_normal(int d, int side, const std::function<double(const Vec3&)>& value);
   bool checkpoint_on_this_grid(const std::filesystem::path& file) const;
+  // The fields of a checkpoint on this grid, without the solvers' state (for a warm start too).
+  void read_fields(const std::filesystem::path& file);
+  // Puts the systems whose CG had broken down in the checkpointed run on GMRES again.
+  void resume_fallbacks(const std::filesystem::path& file);
   void start_interpolated_from(const std::filesystem::path& file);
   void assemble_momentum_matrices();
   void assemble_poisson_matrix();
@@ -236,6 +243,11 @@ class NavierStokes {
   bool has_outflow_ = false;
   SolveReport poisson_;
   std::array<SolveReport, 3> velocity_reports_;
+  // Set once CG broke down in that system (krylov_solve.hpp left its solver on GMRES). A
+  // checkpoint carries them, so that a resumed run solves as the run it continues did: without
+  // them it would go back to CG until the next breakdown, and differ from then on.
+  bool pressure_on_gmres_ = false;
+  std::array<bool, 3> velocity_on_gmres_{};
   StepTimings timings_;
   double poisson_before_ = 0, momentum_before_ = 0, forcing_before_ = 0;
   double time_ = 0;

@@ -8,9 +8,11 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/io/hdf5_file.hpp"
 #include "flow/field_access.hpp"
 #include "flow_fixtures.hpp"
 
@@ -237,17 +239,29 @@ TEST_F(FlowTest, UnstableRunStopsWithStepPlaceAndCause) {
   }
 }
 
-// Five steps of a flow through a duct stretched towards its walls (BoomerAMG, not PFMG, on CG);
-// with `indefinite`, BoomerAMG's smoother is symmetric SOR/Jacobi at an outer weight of 2.2,
-// beyond the 2 up to which SSOR is positive definite (Saad 2003, section 4.1), so that CG breaks
-// down. The gathered velocity, and how many of the steps CG broke down in.
+// Steps of a flow through a duct stretched towards its walls (BoomerAMG, not PFMG, on CG); with
+// `indefinite`, BoomerAMG's smoother is symmetric SOR/Jacobi at an outer weight of 2.2, beyond
+// the 2 up to which SSOR is positive definite (Saad 2003, section 4.1), so that CG breaks down.
+// The gathered velocity, how many of the steps CG broke down in, and whether the pressure solve
+// ended on GMRES.
 struct DuctRun {
   std::array<std::vector<double>, 3> velocity;
   int breakdowns = 0;
   double largest_divergence = 0;
+  bool on_gmres = false;
 };
 
-DuctRun duct_steps(bool indefinite) {
+// The duct's steps from `first` to `last`: from its initial field, or with `resume` from a
+// checkpoint (read_state) or a warm start (start_from) of that file; with `checkpoint`, the
+// state at `last` is written there.
+struct DuctSteps {
+  bool indefinite = false;
+  int first = 0, last = 5;
+  enum class From { initial_field, checkpoint, warm_start } from = From::initial_field;
+  std::filesystem::path resume{}, checkpoint{};
+};
+
+DuctRun duct_steps(const DuctSteps& how) {
   Boundaries b = Boundaries::all_periodic();
   for (int d : {1, 2})
     for (int side : {0, 1}) b.side[d][side] = BoundaryCondition::wall();
@@ -260,7 +274,7 @@ DuctRun duct_steps(bool indefinite) {
   // CG with the default Chebyshev smoother can itself turn indefinite near 1e-11 on stretched
   // grids (tests/flow/test_direct_solver.cpp): 1e-10 keeps the reference run on CG.
   PetscOptionsSetValue(nullptr, "-poisson_ksp_rtol", "1e-10");
-  if (indefinite) {
+  if (how.indefinite) {
     PetscOptionsSetValue(nullptr, "-poisson_pc_hypre_boomeramg_relax_type_all",
                          "symmetric-SOR/Jacobi");
     PetscOptionsSetValue(nullptr, "-poisson_pc_hypre_boomeramg_outer_relax_weight_all", "2.2");
@@ -268,15 +282,19 @@ DuctRun duct_steps(bool indefinite) {
   DuctRun r;
   {
     NavierStokes flow(grid, {.viscosity = 0.5, .time_step = 0.02, .body_force = Vec3(1, 0, 0)});
-    flow.set_velocity([](const Vec3& x) {
-      return Vec3(1 + 0.2 * std::sin(x.z()) * std::cos(2 * x.x()),
-                  0.1 * std::sin(x.x()) * std::sin(x.y()), 0.1 * std::cos(x.x() + x.z()));
-    });
-    for (int s = 0; s < 5; ++s) {
+    if (how.from == DuctSteps::From::checkpoint) flow.read_state(how.resume);
+    if (how.from == DuctSteps::From::warm_start) flow.start_from(how.resume);
+    if (how.from == DuctSteps::From::initial_field)
+      flow.set_velocity([](const Vec3& x) {
+        return Vec3(1 + 0.2 * std::sin(x.z()) * std::cos(2 * x.x()),
+                    0.1 * std::sin(x.x()) * std::sin(x.y()), 0.1 * std::cos(x.x() + x.z()));
+      });
+    for (int s = how.first; s < how.last; ++s) {
       flow.step();
       r.breakdowns += !flow.poisson_report().cg_breakdown.empty();
     }
     r.largest_divergence = flow.largest_divergence();
+    r.on_gmres = flow.pressure_solve_on_gmres();
     for (int c = 0; c < 3; ++c) {
       const PetscScalar* values;
       PetscInt n;
@@ -284,6 +302,11 @@ DuctRun duct_steps(bool indefinite) {
       VecGetArrayRead(flow.velocity(c), &values);
       r.velocity[c].assign(values, values + n);
       VecRestoreArrayRead(flow.velocity(c), &values);
+    }
+    if (!how.checkpoint.empty()) {
+      Hdf5Writer h5(how.checkpoint, grid.comm());
+      flow.write_state(h5);
+      h5.close();
     }
   }
   for (const char* option :
@@ -293,23 +316,51 @@ DuctRun duct_steps(bool indefinite) {
   return r;
 }
 
+double largest_difference(const DuctRun& a, const DuctRun& b) {
+  double largest = 0;
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t i = 0; i < a.velocity[c].size(); ++i)
+      largest = std::max(largest, std::abs(a.velocity[c][i] - b.velocity[c][i]));
+  return largest;
+}
+
 // A CG breakdown in the pressure solve does not stop the run (flow/krylov_solve.hpp): GMRES redoes
 // that step's solve and every later one, and the flow is the one CG gives with a definite
 // preconditioner, to the solvers' tolerance.
 TEST_F(FlowTest, PressureSolveGoesOnByGmresWhereCgBreaksDown) {
-  const DuctRun reference = duct_steps(false), recovered = duct_steps(true);
+  const DuctRun reference = duct_steps({}), recovered = duct_steps({.indefinite = true});
   EXPECT_EQ(reference.breakdowns, 0);
+  EXPECT_FALSE(reference.on_gmres);
   EXPECT_EQ(recovered.breakdowns, 1);  // reported once: GMRES solves the later steps
-  double largest = 0;
-  for (int c = 0; c < 3; ++c)
-    for (std::size_t i = 0; i < reference.velocity[c].size(); ++i)
-      largest = std::max(largest, std::abs(reference.velocity[c][i] - recovered.velocity[c][i]));
+  EXPECT_TRUE(recovered.on_gmres);
+  const double largest = largest_difference(reference, recovered);
   std::printf(
       "duct: GMRES after CG's breakdown against CG: largest velocity difference %.2e, "
       "|div u| %.1e\n",
       largest, recovered.largest_divergence);
   EXPECT_LT(largest, 1e-9);  // O(1) velocity, both pressure solves at rtol 1e-10 (7.6e-12)
   EXPECT_LT(recovered.largest_divergence, 1e-9);
+}
+
+// A checkpoint says that CG broke down, so that the resumed run goes on with GMRES and continues
+// the uninterrupted one bit for bit (a run that went back to CG would break down again, or solve
+// to another iterate). A warm start from it is a run of its own and starts on CG.
+TEST_F(FlowTest, ResumedRunKeepsTheGmresFallbackAndAWarmStartDoesNot) {
+  const auto file = std::filesystem::temp_directory_path() / "shapeflow_duct_fallback.h5";
+  const DuctRun whole = duct_steps({.indefinite = true});
+  const DuctRun before = duct_steps({.indefinite = true, .last = 3, .checkpoint = file});
+  ASSERT_EQ(before.breakdowns, 1);
+  const DuctRun resumed = duct_steps(
+      {.indefinite = true, .first = 3, .from = DuctSteps::From::checkpoint, .resume = file});
+  EXPECT_EQ(resumed.breakdowns, 0);
+  EXPECT_TRUE(resumed.on_gmres);
+  EXPECT_EQ(largest_difference(whole, resumed), 0.0);
+  // Started warm with the definite smoother, the run's pressure solve is CG and stays so.
+  const DuctRun warm =
+      duct_steps({.first = 3, .from = DuctSteps::From::warm_start, .resume = file});
+  EXPECT_EQ(warm.breakdowns, 0);
+  EXPECT_FALSE(warm.on_gmres);
+  std::filesystem::remove(file);
 }
 
 TEST(Boundaries, RefuseOneSidedPeriodicityAndMovingWallNormals) {
