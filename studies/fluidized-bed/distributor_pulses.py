@@ -14,11 +14,12 @@ holds the bubbles' band, and a layer that lands on the plate and lifts off again
 rate puts its own line into the distributor's load, and into the pressure and height it moves.
 """
 import json
-import pathlib
 import sys
 
 import matplotlib
 import numpy as np
+
+import bed_runs  # this folder's: the command line the plot scripts share
 from scipy import signal
 
 matplotlib.use("Agg")
@@ -40,22 +41,8 @@ def band_shares(f, psd):
 
 
 def main(argv):
-    if len(argv) < 3:
-        sys.exit(__doc__)
-    out = pathlib.Path(argv[1])
-    start, until, zoom = 0.0, np.inf, None
-    runs = []
-    args = iter(argv[2:])
-    for a in args:
-        if a == "--from":
-            start = float(next(args))
-        elif a == "--until":
-            until = float(next(args))
-        elif a == "--zoom":
-            zoom = (float(next(args)), float(next(args)))
-        else:
-            label, _, path = a.partition("=")
-            runs.append((label, pathlib.Path(path)))
+    args = bed_runs.parse(argv[1:], __doc__, zoom=True)
+    out, runs, start, until, zoom = args.out, args.runs, args.start, args.until, args.zoom
     fig, axes = plt.subplots(len(runs), 2, figsize=(13, 3.6 * len(runs)), squeeze=False,
                              gridspec_kw={"width_ratios": [2, 1]})
     for (label, run), (ax_time, ax_psd) in zip(runs, axes):

@@ -16,11 +16,12 @@ acceleration, and the pressure drop the run measures at the distributor (runs up
 """
 import csv
 import json
-import pathlib
 import sys
 
 import matplotlib
 import numpy as np
+
+import bed_runs  # this folder's: the command line the plot scripts share
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -52,20 +53,8 @@ def running_mean(t, y, width):
 
 
 def main(argv):
-    if len(argv) < 3:
-        sys.exit(__doc__)
-    out = pathlib.Path(argv[1])
-    start, until = 0.0, np.inf
-    runs = []
-    args = iter(argv[2:])
-    for a in args:
-        if a == "--from":
-            start = float(next(args))
-        elif a == "--until":
-            until = float(next(args))
-        else:
-            label, _, path = a.partition("=")
-            runs.append((label, pathlib.Path(path)))
+    args = bed_runs.parse(argv[1:], __doc__)
+    out, runs, start, until = args.out, args.runs, args.start, args.until
     header = f"{'run':<34}" + "".join(f"{NAMES[c][:12]:>14}" for c in COLUMNS) + f"{'sum':>10}"
     print(f"shares of the weight over {start:g} to {until:g} s (sum: gas + walls - acceleration)")
     print(header)

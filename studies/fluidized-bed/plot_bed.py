@@ -22,6 +22,8 @@ import sys
 import h5py
 import matplotlib
 import numpy as np
+
+import bed_runs  # this folder's: the command line the plot scripts share
 from scipy import signal
 
 matplotlib.use("Agg")
@@ -64,16 +66,8 @@ def halves_dominant(t, p, start):
 
 
 def main():
-    args = sys.argv[1:]
-    until = float("inf")
-    if "--until" in args:
-        k = args.index("--until")
-        until = float(args[k + 1])
-        del args[k:k + 2]
-    if len(args) < 2:
-        sys.exit(__doc__)
-    out = pathlib.Path(args[0])
-    runs = [a.split("=", 1) for a in args[1:]]
+    args = bed_runs.parse(sys.argv[1:], __doc__, window=False)
+    out, runs, until = args.out, args.runs, args.until
     fig, ax = plt.subplots(2, 3, figsize=(15, 8))
     for label, run in runs:
         h, s, profile, orientation = load(run, until)

@@ -26,12 +26,12 @@ lower and in the upper half of the bed) and the share of the void area in slabs 
 definition of this script). Draws the solid fraction of each run's last snapshot with its voids
 outlined, and the area-weighted distribution of W/H of every run.
 """
-import pathlib
 import sys
 
 import h5py
 import matplotlib
 import numpy as np
+import bed_runs  # this folder's: the command line the plot scripts share
 from plot_snapshot import read_case  # this folder's: the case text a snapshot carries
 from scipy import ndimage
 
@@ -126,18 +126,8 @@ def weighted_median(values, weights):
 
 
 def main():
-    args = sys.argv[1:]
-    start, until = 0.0, float("inf")
-    for flag in ("--from", "--until"):
-        if flag in args:
-            k = args.index(flag)
-            value = float(args[k + 1])
-            del args[k:k + 2]
-            start, until = (value, until) if flag == "--from" else (start, value)
-    if len(args) < 2 or any("=" not in a for a in args[1:]):
-        sys.exit(__doc__)
-    out = pathlib.Path(args[0])
-    runs = [(label, pathlib.Path(run)) for label, run in (a.split("=", 1) for a in args[1:])]
+    args = bed_runs.parse(sys.argv[1:], __doc__)
+    out, runs, start, until = args.out, args.runs, args.start, args.until
     fig, axes = plt.subplots(1, len(runs) + 1, figsize=(3.2 * len(runs) + 4.5, 5.5),
                              squeeze=False)
     bins = np.linspace(0, 8, 33)
