@@ -153,8 +153,8 @@ void NavierStokes::read_fields(const std::filesystem::path& file) {
     }
 }
 
-// Checkpoints before 2026-12-24 lack the keys: their runs had no fallback, and stopped where CG
-// broke down.
+// A checkpoint without the keys reads as "no fallback": before c01040b a breakdown stopped the
+// run, and from then until the keys came (2026-12-24) a resumed run went back to CG.
 void NavierStokes::resume_fallbacks(const std::filesystem::path& file) {
   int rank;
   MPI_Comm_rank(grid_.comm(), &rank);
