@@ -22,9 +22,9 @@ import sys
 import h5py
 import matplotlib
 import numpy as np
+from scipy import signal
 
 import bed_runs  # this folder's: the command line the plot scripts share
-from scipy import signal
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

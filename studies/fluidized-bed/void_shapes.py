@@ -31,9 +31,10 @@ import sys
 import h5py
 import matplotlib
 import numpy as np
+from scipy import ndimage
+
 import bed_runs  # this folder's: the command line the plot scripts share
 from plot_snapshot import read_case  # this folder's: the case text a snapshot carries
-from scipy import ndimage
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

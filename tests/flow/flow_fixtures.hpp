@@ -1,6 +1,9 @@
 #pragma once
 // Grids and exact solutions for the flow tests.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "core/runtime/runtime.hpp"
 #include "flow/navier_stokes.hpp"
@@ -20,6 +23,17 @@ struct TaylorGreen {
     return 0.25 * (std::cos(2 * x.x()) + std::cos(2 * x.y())) * F * F;
   }
 };
+
+// Two runs' velocities, component by component, as this rank holds them: the largest
+// difference unknown by unknown.
+inline double largest_difference(const std::array<std::vector<double>, 3>& a,
+                                 const std::array<std::vector<double>, 3>& b) {
+  double largest = 0;
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t i = 0; i < a[c].size(); ++i)
+      largest = std::max(largest, std::abs(a[c][i] - b[c][i]));
+  return largest;
+}
 
 inline StaggeredGrid periodic_box(MPI_Comm comm, int n, int nz = 4) {
   const double L = 2 * pi;

@@ -101,26 +101,18 @@ Run run(const StaggeredGrid& grid, const char* solver, const char* rtol = "1e-11
   return r;
 }
 
-double largest_difference(const Run& a, const Run& b) {
-  double largest = 0;
-  for (int c = 0; c < 3; ++c)
-    for (std::size_t i = 0; i < a.velocity[c].size(); ++i)
-      largest = std::max(largest, std::abs(a.velocity[c][i] - b.velocity[c][i]));
-  return largest;
-}
-
 // CG at a relative tolerance of 1e-11 (1e-10) and the direct solve agree to 1e-9 of the velocity
 // after five steps (the velocity is O(1)); the direct solve's residual is at rounding.
 void expect_agreement(const StaggeredGrid& grid, const char* name, const char* rtol = "1e-11") {
   const Run direct = run(grid, "direct"), krylov = run(grid, "krylov", rtol);
-  const double largest = largest_difference(direct, krylov);
+  const double largest = test::largest_difference(direct.velocity, krylov.velocity);
   std::printf("%s: direct against CG: largest velocity difference %.2e; direct residual %.2e\n",
               name, largest, direct.residual);
   EXPECT_LT(largest, 1e-9);
   EXPECT_LT(direct.residual, 1e-11);
   // The velocity solves direct too (GMRES at 1e-13 against them): the same bound.
   const Run both = run(grid, "direct", "1e-11", "direct");
-  const double velocity_largest = largest_difference(both, direct);
+  const double velocity_largest = test::largest_difference(both.velocity, direct.velocity);
   std::printf(
       "%s: direct velocity solves against GMRES: largest velocity difference %.2e; "
       "residual %.2e (GMRES: %d iterations over the last step's components)\n",
@@ -150,7 +142,8 @@ TEST(DirectSolver, AgreesWithTheKrylovSolverInTheStretchedBoxOfTheDns) {
   EXPECT_EQ(DirectSolver::line_direction(grid, pressure), 0);  // the most cells
   expect_agreement(grid, "DNS box (eigenvectors, eigenvectors)", "1e-10");
   // "auto" takes the direct solver here: the same flow as asking for it.
-  EXPECT_EQ(largest_difference(run(grid, "auto"), run(grid, "direct")), 0.0);
+  EXPECT_EQ(test::largest_difference(run(grid, "auto").velocity, run(grid, "direct").velocity),
+            0.0);
 }
 
 TEST(DirectSolver, AppliesWhereADirectionIsNotPeriodic) {

@@ -316,14 +316,6 @@ DuctRun duct_steps(const DuctSteps& how) {
   return r;
 }
 
-double largest_difference(const DuctRun& a, const DuctRun& b) {
-  double largest = 0;
-  for (int c = 0; c < 3; ++c)
-    for (std::size_t i = 0; i < a.velocity[c].size(); ++i)
-      largest = std::max(largest, std::abs(a.velocity[c][i] - b.velocity[c][i]));
-  return largest;
-}
-
 // A CG breakdown in the pressure solve does not stop the run (flow/krylov_solve.hpp): GMRES redoes
 // that step's solve and every later one, and the flow is the one CG gives with a definite
 // preconditioner, to the solvers' tolerance.
@@ -333,7 +325,7 @@ TEST_F(FlowTest, PressureSolveGoesOnByGmresWhereCgBreaksDown) {
   EXPECT_FALSE(reference.on_gmres);
   EXPECT_EQ(recovered.breakdowns, 1);  // reported once: GMRES solves the later steps
   EXPECT_TRUE(recovered.on_gmres);
-  const double largest = largest_difference(reference, recovered);
+  const double largest = test::largest_difference(reference.velocity, recovered.velocity);
   std::printf(
       "duct: GMRES after CG's breakdown against CG: largest velocity difference %.2e, "
       "|div u| %.1e\n",
@@ -354,7 +346,7 @@ TEST_F(FlowTest, ResumedRunKeepsTheGmresFallbackAndAWarmStartDoesNot) {
       {.indefinite = true, .first = 3, .from = DuctSteps::From::checkpoint, .resume = file});
   EXPECT_EQ(resumed.breakdowns, 0);
   EXPECT_TRUE(resumed.on_gmres);
-  EXPECT_EQ(largest_difference(whole, resumed), 0.0);
+  EXPECT_EQ(test::largest_difference(whole.velocity, resumed.velocity), 0.0);
   // Started warm with the definite smoother, the run's pressure solve is CG and stays so.
   const DuctRun warm =
       duct_steps({.first = 3, .from = DuctSteps::From::warm_start, .resume = file});
