@@ -164,6 +164,14 @@ void declare_dem_keys(Schema& s, const CaseFile& file, bool embedded) {
         .describe(
             "centre distance on the lattice (0: particles just apart); aligned particles: the "
             "least distance along each axis, at least their extent along it");
+    s.real(p + "lattice_jitter")
+        .at_least(0)
+        .at_most(1)
+        .by_default(0.0)
+        .describe(
+            "each particle moved at random from its lattice site, along each axis by up to this "
+            "fraction of half the gap its neighbours leave (0: the exact lattice; 1: neighbours "
+            "may just touch); drawn from dem.seed, so that seeds give other placements");
     s.real_list(p + "velocity").with_unit("m/s").by_default(zero3()).describe("initial velocity");
     s.string(p + "orientation")
         .one_of({"random", "aligned"})

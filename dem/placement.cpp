@@ -94,21 +94,31 @@ double Placement::place(const Case& c, const std::string& p, int type, const Dom
     // allows), the given spacing then a least distance along every axis.
     const double given = c.real(p + "lattice_spacing");
     Vec3 spacing = Vec3::Constant(given > 0 ? given : 2 * r * 1.001);
+    Vec3 extent = Vec3::Constant(r);  // half the room a particle takes along each axis
     if (aligned && !t.is_sphere) {
-      Vec3 extent = Vec3::Zero();
+      extent = Vec3::Zero();
       for (const SubSphere& s : t.spheres)
         extent = extent.cwiseMax(s.centre.cwiseAbs() + Vec3::Constant(s.radius));
       spacing = given > 0 ? spacing.cwiseMax(2 * extent) : Vec3(2 * 1.001 * extent);
     } else if (given > 0 && given < 2 * r) {
       c.fail(p + "lattice_spacing", "is smaller than the particle: they would overlap");
     }
+    // Neighbours differ by a whole spacing along some axis, so moving each by at most half the
+    // gap along every axis keeps them apart (and a site's particle inside the region).
+    const Vec3 reach = c.real(p + "lattice_jitter") * (spacing - 2 * extent).cwiseMax(0.0) / 2;
+    std::uniform_real_distribution<double> unit(-1, 1);
+    const auto jitter = [&] {
+      if (reach.isZero()) return Vec3(Vec3::Zero());  // the exact lattice draws nothing
+      return Vec3(reach.x() * unit(random_), reach.y() * unit(random_), reach.z() * unit(random_));
+    };
     const Eigen::Vector3i n = ((hi - lo).array() / spacing.array()).floor().cast<int>();
     long made = 0;
     for (int iz = 0; iz < n.z() && made < count; ++iz)
       for (int iy = 0; iy < n.y() && made < count; ++iy)
         for (int ix = 0; ix < n.x() && made < count; ++ix, ++made)
-          add(particles, type, lo + Vec3(ix + 0.5, iy + 0.5, iz + 0.5).cwiseProduct(spacing),
-              velocity, aligned, r);
+          add(particles, type,
+              lo + Vec3(ix + 0.5, iy + 0.5, iz + 0.5).cwiseProduct(spacing) + jitter(), velocity,
+              aligned, r);
     if (made < count)
       c.fail(p + "count",
              fmt::format("only {} of {} particles fit on a lattice in the region", made, count));

@@ -6,7 +6,9 @@ shapeflow_test(test_dem_unit LABELS unit LIBRARIES shapeflow_dem SOURCES
   test_hard_wall.cpp
   test_hard_collision.cpp
   test_neighbour_list.cpp
-  test_system.cpp)
+  test_system.cpp
+  test_placement.cpp
+  ../core/shapes/mesh_fixtures.cpp)
 
 shapeflow_test(test_dem_regression LABELS regression LIBRARIES shapeflow_dem SOURCES
   test_clump_impacts.cpp)
