@@ -1,12 +1,16 @@
-"""The command line the bed's plot scripts share: OUT.png LABEL=RUN_DIR ... [--from T] [--until T].
+"""What the bed's plot scripts share: the command line OUT.png LABEL=RUN_DIR ... [--from T]
+[--until T], and a run's history over a window.
 
 Each script passes its own docstring (the usage printed on a mistake) and the options it takes
 beyond those; `runs` comes back as (label, run folder) pairs in the order given.
 """
 
 import argparse
+import json
 import pathlib
 import sys
+
+import numpy as np
 
 
 def run_pair(text):
@@ -28,3 +32,15 @@ def parse(argv, doc, window=True, zoom=False):
     if zoom:
         parser.add_argument("--zoom", type=float, nargs=2, metavar=("T0", "T1"))
     return parser.parse_intermixed_args(argv)
+
+
+def history(run, start, until, least):
+    """A run's history.csv, its weight per area of the distributor (summary.json) and the mask of
+    the lines from `start` to `until`; stops, naming the run, if they span less than `least` s."""
+    h = np.genfromtxt(run / "history.csv", delimiter=",", names=True)
+    weight = json.loads((run / "summary.json").read_text())["weight_per_area"]
+    t = h["time"]
+    window = (t >= start) & (t <= until)
+    if not window.any() or t[window][-1] - t[window][0] < least:
+        sys.exit(f"{run}: less than {least:g} s of history between {start} and {until} s")
+    return h, weight, window

@@ -13,7 +13,6 @@ variance below and above 4.5 Hz and the frequency of each band's peak: a bubblin
 holds the bubbles' band, and a layer that lands on the plate and lifts off again at a regular
 rate puts its own line into the distributor's load, and into the pressure and height it moves.
 """
-import json
 import sys
 
 import matplotlib
@@ -46,12 +45,8 @@ def main(argv):
     fig, axes = plt.subplots(len(runs), 2, figsize=(13, 3.6 * len(runs)), squeeze=False,
                              gridspec_kw={"width_ratios": [2, 1]})
     for (label, run), (ax_time, ax_psd) in zip(runs, axes):
-        h = np.genfromtxt(run / "history.csv", delimiter=",", names=True)
-        weight = json.loads((run / "summary.json").read_text())["weight_per_area"]
+        h, weight, window = bed_runs.history(run, start, until, least=1.0)
         t = h["time"]
-        window = (t >= start) & (t <= until)
-        if not window.any() or t[window][-1] - t[window][0] < 1.0:
-            sys.exit(f"{run}: less than a second of history between {start} and {until} s")
         shown = (t >= zoom[0]) & (t <= zoom[1]) if zoom else t >= t[-1] - 1.0
         rate = 1.0 / np.median(np.diff(t[window]))
         twin = ax_time.twinx()
