@@ -43,7 +43,12 @@ orientation = "aligned"
 lattice_spacing = 0.01
 )";
 
-const ParticleType rods = make_particle_type("rods", Spheroid::from_d_eq(4e-3, 2.5), 4, 2500.0, 0);
+// The case's type, as build_dem makes it.
+const ParticleType& rods() {
+  static const ParticleType type =
+      make_particle_type("rods", Spheroid::from_d_eq(4e-3, 2.5), 4, 2500.0, 0);
+  return type;
+}
 
 Case load(const std::vector<std::string>& overrides) {
   const auto dir = test::fresh_temp_dir("placement");
@@ -56,7 +61,7 @@ Case load(const std::vector<std::string>& overrides) {
 
 std::vector<Vec3> place(const std::vector<std::string>& overrides) {
   const Case c = load(overrides);
-  const std::vector<ParticleType> types{rods};
+  const std::vector<ParticleType> types{rods()};
   Placement placement(types, std::uint64_t(c.integer("dem.seed")));
   Particles particles;
   placement.place(c, "types.rods.", 0, Domain{c.vec3("domain.lower"), c.vec3("domain.upper"), {}},
@@ -67,7 +72,7 @@ std::vector<Vec3> place(const std::vector<std::string>& overrides) {
 // Half the room an upright rod takes along each axis: its spheres' extent.
 Vec3 extent() {
   Vec3 e = Vec3::Zero();
-  for (const SubSphere& s : rods.spheres)
+  for (const SubSphere& s : rods().spheres)
     e = e.cwiseMax(s.centre.cwiseAbs() + Vec3::Constant(s.radius));
   return e;
 }
@@ -104,8 +109,8 @@ TEST(Placement, JitterMovesEachParticleWithinHalfTheGapAndKeepsThemApart) {
   // No sphere of one rod reaches into another's.
   for (std::size_t i = 0; i < moved.size(); ++i)
     for (std::size_t j = i + 1; j < moved.size(); ++j)
-      for (const SubSphere& p : rods.spheres)
-        for (const SubSphere& q : rods.spheres)
+      for (const SubSphere& p : rods().spheres)
+        for (const SubSphere& q : rods().spheres)
           EXPECT_GE((moved[i] + p.centre - moved[j] - q.centre).norm(), p.radius + q.radius)
               << "rods " << i << " and " << j;
 }
