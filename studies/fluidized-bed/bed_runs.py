@@ -1,5 +1,5 @@
 """What the bed's plot scripts share: the command line OUT.png LABEL=RUN_DIR ... [--from T]
-[--until T], and a run's history over a window.
+[--until T], a run's history over a window, and the bands of its spectra.
 
 Each script passes its own docstring (the usage printed on a mistake) and the options it takes
 beyond those; `runs` comes back as (label, run folder) pairs in the order given.
@@ -11,6 +11,12 @@ import pathlib
 import sys
 
 import numpy as np
+
+# The probe's spectrum holds two bands: the bubbles' below SPLIT and the distributor's line
+# (its lowest layer landing and lifting off, about 6 to 7 Hz) above it (README.md, "The
+# distributor's pulses"). Below 0.2 Hz is the window's length, above 10 Hz nothing of the bed's.
+SPLIT = 4.5  # Hz
+USEFUL = (0.2, 10.0)  # Hz
 
 
 def run_pair(text):

@@ -27,7 +27,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 SIGNALS = [("probe_pressure", "pressure at the probe [Pa]", 1.0),
            ("bed_height", "bed height [mm]", 1e3),
            ("carried_by_walls_z", "the distributor's share of the weight", None)]
-SPLIT = 4.5  # Hz: between the bubbles' band and the pulses'
+SPLIT = bed_runs.SPLIT
 
 
 def band_shares(f, psd):

@@ -6,7 +6,8 @@ Usage: plot_bed.py OUT.png LABEL=RUN_DIR [LABEL=RUN_DIR ...] [--until T]
 Reads history.csv, statistics.h5 and summary.json of `shapeflow bed` runs and draws, one colour per
 run: (a) the gas pressure at the probe (45 mm above the distributor) over time; (b) its power
 spectral density over the statistics' window (Welch's method, 4 s segments or the window if it is
-shorter), with the dominant frequency marked; (c) the bed height over time; (d) the time-averaged
+shorter), with the dominant frequency marked (and the bubbles' peak below 4.5 Hz named: the
+dominant one can be the distributor's line); (c) the bed height over time; (d) the time-averaged
 voidage over height; (e) the distribution of |cos| of the elongated particles' axes to the
 vertical (1 everywhere for random orientations); (f) the mean |cos z| over time. Prints, per run,
 the mean and spread of the probe's pressure, the pressure drop over the weight, the dominant
@@ -49,9 +50,16 @@ def spectrum(t, p, start):
     rate = 1.0 / np.median(np.diff(t))
     segment = min(len(p), int(4.0 * rate))
     f, psd = signal.welch(p - p.mean(), fs=rate, nperseg=segment)
-    useful = f > 0.2  # below: the window's length, not the bubbles
+    useful = f > bed_runs.USEFUL[0]  # below: the window's length, not the bubbles
     dominant = f[useful][np.argmax(psd[useful])] if useful.any() else float("nan")
     return f, psd, dominant
+
+
+def bubbles_peak(f, psd):
+    """The highest peak below bed_runs.SPLIT: the dominant frequency may be the distributor's
+    line instead (README.md, "Three placements")."""
+    band = (f > bed_runs.USEFUL[0]) & (f < bed_runs.SPLIT)
+    return f[band][np.argmax(psd[band])] if band.any() else float("nan")
 
 
 def halves_dominant(t, p, start):
@@ -76,8 +84,10 @@ def main():
         (line,) = ax[0, 0].plot(t, h["probe_pressure"], lw=0.6, label=label)
         colour = line.get_color()
         f, psd, dominant = spectrum(t, h["probe_pressure"], start)
+        bubbles = bubbles_peak(f, psd) if f is not None else float("nan")
         if f is not None:
-            ax[0, 1].semilogy(f, psd, color=colour, label=f"{label}: {dominant:.2f} Hz")
+            ax[0, 1].semilogy(f, psd, color=colour,
+                              label=f"{label}: {dominant:.2f} Hz (bubbles {bubbles:.2f} Hz)")
             ax[0, 1].axvline(dominant, color=colour, ls=":", lw=0.8)
         ax[0, 2].plot(t, 1e3 * h["bed_height"], color=colour, lw=0.8, label=label)
         ax[1, 0].plot(profile[:, 1], 1e3 * profile[:, 0], color=colour, label=label)
@@ -92,7 +102,8 @@ def main():
               f"{h['probe_pressure'][window].mean():.1f} +- {h['probe_pressure'][window].std():.1f}"
               f" Pa, pressure drop {drop:.3f} of the weight, dominant frequency "
               f"{dominant:.2f} Hz (resolution {1 / min(4.0, t[-1] - start):.2f} Hz; in each half "
-              f"of the window {first:.2f} and {second:.2f} Hz), "
+              f"of the window {first:.2f} and {second:.2f} Hz; the bubbles' band's peak, below "
+              f"{bed_runs.SPLIT} Hz: {bubbles:.2f} Hz), "
               f"bed height {1e3 * h['bed_height'][window].mean():.1f} mm, "
               f"mean |cos z| {s['orientation']['mean_abs_cos_z']:.3f}, "
               f"{s['simulated_seconds_per_wall_hour']:.3g} simulated s per hour")

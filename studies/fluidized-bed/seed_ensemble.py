@@ -29,8 +29,7 @@ import bed_runs  # this folder's: the command line the plot scripts share
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-SPLIT = 4.5  # Hz: between the bubbles' band and the distributor's pulses (distributor_pulses.py)
-USEFUL = (0.2, 10.0)  # Hz: below, the window's length; above, nothing of the bed's
+SPLIT, USEFUL = bed_runs.SPLIT, bed_runs.USEFUL
 
 
 def normalised_periodogram(t, y):
