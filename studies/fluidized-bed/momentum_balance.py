@@ -21,7 +21,7 @@ import sys
 import matplotlib
 import numpy as np
 
-import bed_runs  # this folder's: the command line the plot scripts share
+import bed_runs  # this folder's: what the plot scripts share
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

@@ -33,7 +33,7 @@ import matplotlib
 import numpy as np
 from scipy import ndimage
 
-import bed_runs  # this folder's: the command line the plot scripts share
+import bed_runs  # this folder's: what the plot scripts share
 from plot_snapshot import read_case  # this folder's: the case text a snapshot carries
 
 matplotlib.use("Agg")
