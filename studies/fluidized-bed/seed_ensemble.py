@@ -14,7 +14,9 @@ mean periodogram has 2 N, and the spread of the members' peaks is the error of a
 
 Prints, per run and per ensemble, the means, the probe's share of its variance below 4.5 Hz
 (the bubbles' band) and that band's peak and centroid, and the distributor's peak above 4.5 Hz
-(its line); the ensembles' lines give mean +- standard deviation over the members. Draws, one
+(its line), and at the line the coherence of the probe's pressure with the distributor's load
+and the pressure's lag behind the load (1 Hz bins); the ensembles' lines give mean +- standard
+deviation over the members. Draws, one
 row per ensemble: (a) the probe's pressure of each member; (b) the probe's spectra, the members
 thin and their mean thick; (c) the same for the distributor's share.
 """
@@ -54,12 +56,26 @@ def figures(f, probe, distributor):
             "distributor's line [Hz]": band(f, distributor, SPLIT, USEFUL[1])[1]}
 
 
+def coupling_at(t, load, pressure, line):
+    """The coherence of the probe's pressure with the distributor's load at the line (Welch, 1 s
+    segments: 1 Hz bins), and how far the pressure lags the load there, in degrees."""
+    rate = 1.0 / np.median(np.diff(t))
+    x, y = load - load.mean(), pressure - pressure.mean()
+    f, coherence = signal.coherence(x, y, fs=rate, nperseg=int(rate))
+    _, cross = signal.csd(x, y, fs=rate, nperseg=int(rate))
+    k = np.argmin(np.abs(f - line))
+    return coherence[k], -np.degrees(np.angle(cross[k]))
+
+
 def one_run(run, start, until):
     h, weight, window = bed_runs.history(run, start, until, least=2.0)
     h = h[window]
     t = h["time"]
     f, probe = normalised_periodogram(t, h["probe_pressure"])
     _, distributor = normalised_periodogram(t, h["carried_by_walls_z"])
+    spectral = figures(f, probe, distributor)
+    coherence, lag = coupling_at(t, h["carried_by_walls_z"], h["probe_pressure"],
+                                 spectral["distributor's line [Hz]"])
     means = {"probe [Pa]": h["probe_pressure"].mean(), "probe's rms [Pa]": h["probe_pressure"].std(),
              "pressure drop": h["pressure_drop"].mean() / weight,
              "the gas": h["carried_by_gas"].mean() / weight,
@@ -67,7 +83,8 @@ def one_run(run, start, until):
              "the distributor": h["carried_by_walls_z"].mean() / weight,
              "bed height [mm]": 1e3 * h["bed_height"].mean()}
     return {"t": t, "p": h["probe_pressure"], "f": f, "probe": probe, "distributor": distributor,
-            "figures": {**means, **figures(f, probe, distributor)}}
+            "figures": {**means, **spectral, "the probe's coherence with the line": coherence,
+                        "the probe's lag behind the distributor [deg]": lag}}
 
 
 def ensembles(runs):
