@@ -12,13 +12,13 @@ normalised by their variance between 0.2 and 10 Hz. A single periodogram has two
 freedom a bin: its peak wanders by a bin or more from one realisation to the next. The ensemble's
 mean periodogram has 2 N, and the spread of the members' peaks is the error of a one-run figure.
 
-Prints, per run and per ensemble, the means, the probe's share of its variance below 4.5 Hz
-(the bubbles' band) and that band's peak and centroid, and the distributor's peak above 4.5 Hz
-(its line), and at the line the coherence of the probe's pressure with the distributor's load
-and the pressure's lag behind the load (1 Hz bins); the ensembles' lines give mean +- standard
-deviation over the members. Draws, one
-row per ensemble: (a) the probe's pressure of each member; (b) the probe's spectra, the members
-thin and their mean thick; (c) the same for the distributor's share.
+Prints, per run and per ensemble: the means; the probe's share of its variance below 4.5 Hz
+(the bubbles' band), and that band's peak and centroid; the distributor's peak above 4.5 Hz
+(its line); and, at the line, the coherence of the probe's pressure with the distributor's load
+and the pressure's lag behind the load (1 Hz bins). The ensembles' lines give the mean +-
+standard deviation over the members. Draws, one row per ensemble: (a) the probe's pressure of
+each member; (b) the probe's spectra, the members thin and their mean thick; (c) the same for
+the distributor's share.
 """
 import sys
 
