@@ -1,5 +1,5 @@
 """What the bed's plot scripts share: the command line OUT.png LABEL=RUN_DIR ... [--from T]
-[--until T], a run's history over a window, and the bands of its spectra.
+[--until T], a run's history over a window, and its spectra's bands.
 
 Each script passes its own docstring (the usage printed on a mistake) and the options it takes
 beyond those; `runs` comes back as (label, run folder) pairs in the order given.
@@ -11,6 +11,7 @@ import pathlib
 import sys
 
 import numpy as np
+from scipy import signal
 
 # The probe's spectrum holds two bands: the bubbles' below SPLIT and the distributor's line
 # (its lowest layer landing and lifting off, about 6 to 7 Hz) above it (README.md, "The
@@ -50,3 +51,21 @@ def history(run, start, until, least):
     if not window.any() or t[window][-1] - t[window][0] < least:
         sys.exit(f"{run}: less than {least:g} s of history between {start} and {until} s")
     return h, weight, window
+
+
+def normalised_periodogram(t, y):
+    """The periodogram of y (Hann, one window) between the USEFUL limits, normalised by its
+    variance there."""
+    rate = 1.0 / np.median(np.diff(t))
+    f, psd = signal.periodogram(y - y.mean(), fs=rate, window="hann")
+    useful = (f > USEFUL[0]) & (f < USEFUL[1])
+    return f[useful], psd[useful] / np.trapz(psd[useful], f[useful])
+
+
+def band(f, psd, low, high):
+    """A normalised spectrum's share of the variance from low to high, its peak and centroid."""
+    inside = (f >= low) & (f < high)
+    share = np.trapz(psd[inside], f[inside])
+    peak = f[inside][np.argmax(psd[inside])]
+    centroid = np.trapz(f[inside] * psd[inside], f[inside]) / share
+    return share, peak, centroid

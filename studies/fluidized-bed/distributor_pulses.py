@@ -16,8 +16,6 @@ rate puts its own line into the distributor's load, and into the pressure and he
 import sys
 
 import matplotlib
-import numpy as np
-from scipy import signal
 
 import bed_runs  # this folder's: what the plot scripts share
 
@@ -30,15 +28,6 @@ SIGNALS = [("probe_pressure", "pressure at the probe [Pa]", 1.0),
 SPLIT = bed_runs.SPLIT
 
 
-def band_shares(f, psd):
-    useful = (f > 0.2) & (f < 10)
-    total = np.trapz(psd[useful], f[useful])
-    bands = []
-    for band in ((f > 0.2) & (f < SPLIT), (f >= SPLIT) & (f < 10)):
-        bands.append((np.trapz(psd[band], f[band]) / total, f[band][np.argmax(psd[band])]))
-    return total, bands
-
-
 def main(argv):
     args = bed_runs.parse(argv[1:], __doc__, zoom=True)
     out, runs, start, until, zoom = args.out, args.runs, args.start, args.until, args.zoom
@@ -48,7 +37,6 @@ def main(argv):
         h, weight, window = bed_runs.history(run, start, until, least=1.0)
         t = h["time"]
         shown = (t >= zoom[0]) & (t <= zoom[1]) if zoom else t >= t[-1] - 1.0
-        rate = 1.0 / np.median(np.diff(t[window]))
         twin = ax_time.twinx()
         third = ax_time.twinx()
         third.spines["right"].set_position(("axes", 1.09))
@@ -57,11 +45,10 @@ def main(argv):
             y = h[name] * (scale if scale else 1.0 / weight)
             ax.plot(t[shown], y[shown], color=colour, lw=0.8)
             ax.set_ylabel(axis_label, color=colour)
-            x = y[window] - y[window].mean()
-            f, psd = signal.welch(x, fs=rate, nperseg=len(x))
-            total, bands = band_shares(f, psd)
-            useful = (f > 0.2) & (f < 10)
-            ax_psd.semilogy(f[useful], psd[useful] / total, color=colour, lw=1, label=axis_label)
+            f, psd = bed_runs.normalised_periodogram(t[window], y[window])
+            bands = [bed_runs.band(f, psd, *limits)[:2]
+                     for limits in ((bed_runs.USEFUL[0], SPLIT), (SPLIT, bed_runs.USEFUL[1]))]
+            ax_psd.semilogy(f, psd, color=colour, lw=1, label=axis_label)
             print(f"{label}, {axis_label}: over {t[window][0]:.2f} to {t[window][-1]:.2f} s, "
                   f"below {SPLIT} Hz {bands[0][0]:.2f} of the variance (peak {bands[0][1]:.2f} Hz),"
                   f" above {bands[1][0]:.2f} (peak {bands[1][1]:.2f} Hz)")

@@ -84,8 +84,9 @@ def main():
         (line,) = ax[0, 0].plot(t, h["probe_pressure"], lw=0.6, label=label)
         colour = line.get_color()
         f, psd, dominant = spectrum(t, h["probe_pressure"], start)
-        bubbles = bubbles_peak(f, psd) if f is not None else float("nan")
+        bubbles = float("nan")
         if f is not None:
+            bubbles = bubbles_peak(f, psd)
             ax[0, 1].semilogy(f, psd, color=colour,
                               label=f"{label}: {dominant:.2f} Hz (bubbles {bubbles:.2f} Hz)")
             ax[0, 1].axvline(dominant, color=colour, ls=":", lw=0.8)

@@ -32,21 +32,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 SPLIT, USEFUL = bed_runs.SPLIT, bed_runs.USEFUL
-
-
-def normalised_periodogram(t, y):
-    rate = 1.0 / np.median(np.diff(t))
-    f, psd = signal.periodogram(y - y.mean(), fs=rate, window="hann")
-    useful = (f > USEFUL[0]) & (f < USEFUL[1])
-    return f[useful], psd[useful] / np.trapz(psd[useful], f[useful])
-
-
-def band(f, psd, low, high):
-    inside = (f >= low) & (f < high)
-    share = np.trapz(psd[inside], f[inside])
-    peak = f[inside][np.argmax(psd[inside])]
-    centroid = np.trapz(f[inside] * psd[inside], f[inside]) / share
-    return share, peak, centroid
+band, normalised_periodogram = bed_runs.band, bed_runs.normalised_periodogram
 
 
 def figures(f, probe, distributor):
