@@ -57,7 +57,7 @@ def spectrum(t, p, start):
 
 def bubbles_peak(f, psd):
     """The highest peak below bed_runs.SPLIT: the dominant frequency may be the distributor's
-    line instead (README.md, "Three placements")."""
+    line instead (investigations.md, "Three placements")."""
     band = (f > bed_runs.USEFUL[0]) & (f < bed_runs.SPLIT)
     return f[band][np.argmax(psd[band])] if band.any() else float("nan")
 

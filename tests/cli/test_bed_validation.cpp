@@ -43,8 +43,8 @@ TEST(BedValidation, AFluidizedBedCarriesItsWeight) {
   // what the walls and the particles' acceleration leave of the weight. Fluidised, the gas
   // carries the bed, but for what the distributor holds (a few beads) and what the walls'
   // friction takes or adds: it brakes the packets the gas pushes up
-  // (studies/fluidized-bed/README.md, "Who carries the bed"), 4% of the weight in this slice.
-  // 5%, on the gas's share: the pressure drop is that share (below), not the weight.
+  // (studies/fluidized-bed/investigations.md, "Who carries the bed"), 4% of the weight in this
+  // slice. 5%, on the gas's share: the pressure drop is that share (below), not the weight.
   const auto& balance = s["momentum_balance"];
   const double weight = s["weight_per_area"].get<double>();
   const double gas = balance["carried_by_gas"].get<double>();

@@ -1,7 +1,7 @@
 // The lattice placement (dem/placement.cpp): exact without jitter, whatever the seed; with it,
 // each particle moved from its site by a uniform draw within half the gap its neighbours leave,
 // none touching another, and another seed another placement (the seed ensembles of
-// studies/fluidized-bed/README.md).
+// studies/fluidized-bed/investigations.md, "Three placements").
 #include <gtest/gtest.h>
 
 #include <fstream>
