@@ -99,14 +99,16 @@ def main():
         window = t >= start
         drop = h["pressure_drop"][window].mean() / s["weight_per_area"]
         first, second = halves_dominant(t, h["probe_pressure"], start)
+        halves = (f"in each half of the window {first:.2f} and {second:.2f} Hz"
+                  if np.isfinite(first) else "the halves too short for a peak of their own")
+        lying = (f"mean |cos z| {s['orientation']['mean_abs_cos_z']:.3f}, "
+                 if s["orientation"]["elongated_per_sample"] > 0 else "")
         print(f"{label}: {start:.2f} to {t[-1]:.2f} s, probe "
               f"{h['probe_pressure'][window].mean():.1f} +- {h['probe_pressure'][window].std():.1f}"
               f" Pa, pressure drop {drop:.3f} of the weight, dominant frequency "
-              f"{dominant:.2f} Hz (resolution {1 / min(4.0, t[-1] - start):.2f} Hz; in each half "
-              f"of the window {first:.2f} and {second:.2f} Hz; the bubbles' band's peak, below "
-              f"{bed_runs.SPLIT} Hz: {bubbles:.2f} Hz), "
-              f"bed height {1e3 * h['bed_height'][window].mean():.1f} mm, "
-              f"mean |cos z| {s['orientation']['mean_abs_cos_z']:.3f}, "
+              f"{dominant:.2f} Hz (resolution {1 / min(4.0, t[-1] - start):.2f} Hz; {halves}; "
+              f"the bubbles' band's peak, below {bed_runs.SPLIT} Hz: {bubbles:.2f} Hz), "
+              f"bed height {1e3 * h['bed_height'][window].mean():.1f} mm, {lying}"
               f"{s['simulated_seconds_per_wall_hour']:.3g} simulated s per hour")
     probe = 1e3 * load(runs[0][1])[1]["probe_height"]
     ax[0, 0].set(xlabel="t [s]", ylabel="pressure at the probe [Pa]",
