@@ -3,7 +3,7 @@
 // exactly uniform: its holes and their blockages give each patch its own flow. An exactly uniform
 // inflow leaves nothing but the particles to break the symmetry across the width, a suspect for
 // the gas layers the bed grows instead of bubbles; at 10% the pattern leaves them as flat
-// (studies/fluidized-bed/README.md, "The other suspects, and a second realisation").
+// (studies/fluidized-bed/investigations.md, "The other suspects, and a second realisation").
 //
 // The pattern: one relative deviation z_ij per gas cell (i, j) of the plate, drawn uniform and
 // then shifted and scaled to zero area-weighted mean and unit area-weighted root mean square, so

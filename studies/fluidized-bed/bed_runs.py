@@ -14,7 +14,7 @@ import numpy as np
 from scipy import signal
 
 # The probe's spectrum holds two bands: the bubbles' below SPLIT and the distributor's line
-# (its lowest layer landing and lifting off, about 6 to 7 Hz) above it (README.md, "The
+# (its lowest layer landing and lifting off, about 6 to 7 Hz) above it (investigations.md, "The
 # distributor's pulses"). Below 0.2 Hz is the window's length, above 10 Hz nothing of the bed's.
 SPLIT = 4.5  # Hz
 USEFUL = (0.2, 10.0)  # Hz
