@@ -124,7 +124,7 @@ VoidFraction::Weights VoidFraction::weights(int d, double x) const {
   return out;
 }
 
-void VoidFraction::add_sphere(const Vec3& x, double volume) {
+std::array<VoidFraction::Weights, 3> VoidFraction::sphere_weights(const Vec3& x) const {
   std::array<Weights, 3> w;
   for (int d = 0; d < 3; ++d) w[std::size_t(d)] = weights(d, x(d));
   const flow::IndexRange& g = grid_.ghosted();
@@ -138,6 +138,11 @@ void VoidFraction::add_sphere(const Vec3& x, double volume) {
           "outside this rank's ghost layers ({} to {}): is it in this rank's cells?",
           x.x(), x.y(), x.z(), lo, hi - 1, "xyz"[c], g.begin[c], g.end[c] - 1));
   }
+  return w;
+}
+
+void VoidFraction::add_sphere(const Vec3& x, double volume) {
+  const std::array<Weights, 3> w = sphere_weights(x);
   for (int k = 0; k < w[2].count; ++k)
     for (int j = 0; j < w[1].count; ++j)
       for (int i = 0; i < w[0].count; ++i)
@@ -152,6 +157,28 @@ void VoidFraction::add_particle(const dem::ParticleType& type, const Vec3& x, co
   const double volume = type.mass / type.density;
   for (const auto& s : type.spheres)
     add_sphere(x + q * s.centre, volume * s.radius * s.radius * s.radius / spheres);
+}
+
+double VoidFraction::sphere_mean(const Vec3& x, const flow::LocalField& field) const {
+  const std::array<Weights, 3> w = sphere_weights(x);
+  double mean = 0;
+  for (int k = 0; k < w[2].count; ++k)
+    for (int j = 0; j < w[1].count; ++j)
+      for (int i = 0; i < w[0].count; ++i)
+        mean += field(w[0].first + i, w[1].first + j, w[2].first + k) * w[0].w[std::size_t(i)] *
+                w[1].w[std::size_t(j)] * w[2].w[std::size_t(k)];
+  return mean;
+}
+
+double VoidFraction::kernel_mean(const dem::ParticleType& type, const Vec3& x, const Quat& q,
+                                 const flow::LocalField& field) const {
+  if (type.is_sphere) return sphere_mean(x, field);
+  double spheres = 0;
+  for (const auto& s : type.spheres) spheres += s.radius * s.radius * s.radius;
+  double mean = 0;  // each sphere's share of the volume, as add_particle spreads it
+  for (const auto& s : type.spheres)
+    mean += sphere_mean(x + q * s.centre, field) * s.radius * s.radius * s.radius / spheres;
+  return mean;
 }
 
 void VoidFraction::assemble() {

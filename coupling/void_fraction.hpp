@@ -16,6 +16,7 @@
 #include "core/math.hpp"
 #include "core/runtime/petsc_handles.hpp"
 #include "dem/particle_type.hpp"
+#include "flow/field_access.hpp"
 #include "flow/staggered_grid.hpp"
 
 namespace shapeflow::coupling {
@@ -34,6 +35,13 @@ class VoidFraction {
   void add_sphere(const Vec3& x, double volume);
   // A particle of `type` at x with orientation q: its volume over its sub-spheres.
   void add_particle(const dem::ParticleType& type, const Vec3& x, const Quat& q);
+  // The kernel's transpose: the mean of a cell field over the particle's volume as the kernel
+  // spreads it, sum_c w_c f_c with the weights add_particle uses (ghosted values, this rank's
+  // particles). Summed over the particles, V_p times it is sum_c (1 - eps_c) V_c f_c exactly
+  // (without held cells): the pressure-gradient force of a conservative model A
+  // (docs/coupling.md, "Tried, not landed"). Independent of clear()/assemble().
+  double kernel_mean(const dem::ParticleType& type, const Vec3& x, const Quat& q,
+                     const flow::LocalField& field) const;
   // Sums the contributions held as ghosts into their owners; then the fields are read.
   // Collective.
   void assemble();
@@ -52,6 +60,8 @@ class VoidFraction {
     std::array<double, 8> w{};
   };
   Weights weights(int d, double x) const;
+  std::array<Weights, 3> sphere_weights(const Vec3& x) const;  // checked to lie in the ghosts
+  double sphere_mean(const Vec3& x, const flow::LocalField& field) const;
 
   const flow::StaggeredGrid& grid_;
   double half_width_, minimum_voidage_;

@@ -5,6 +5,7 @@
 // the one-rank field.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "core/error.hpp"
@@ -43,7 +44,9 @@ struct Scatter {
   dem::ParticleType rod =
       dem::make_particle_type("rod", Spheroid::from_d_eq(2e-3, 3.0), 8, 2500, 0);
   double volume = 0;  // of all particles, over all ranks
-  void add_to(VoidFraction& field, const flow::StaggeredGrid& grid, bool all = false) {
+  // Calls visit(type, x, q) for each particle in this rank's cells (every one if `all`).
+  template <class Visit>
+  void for_each(const flow::StaggeredGrid& grid, bool all, Visit visit) {
     std::mt19937 random(11);
     std::uniform_real_distribution<double> u(0, 1);
     volume = 0;
@@ -52,8 +55,13 @@ struct Scatter {
       const Quat q(Eigen::AngleAxisd(6 * u(random), Vec3(u(random), u(random), 1).normalized()));
       const dem::ParticleType& t = n % 4 == 0 ? rod : sphere;
       volume += t.mass / t.density;
-      if (all || in_my_cells(grid, x)) field.add_particle(t, x, q);
+      if (all || in_my_cells(grid, x)) visit(t, x, q);
     }
+  }
+  void add_to(VoidFraction& field, const flow::StaggeredGrid& grid, bool all = false) {
+    for_each(grid, all, [&](const dem::ParticleType& t, const Vec3& x, const Quat& q) {
+      field.add_particle(t, x, q);
+    });
   }
 };
 
@@ -126,6 +134,49 @@ TEST(VoidFraction, RefusesKernelsNarrowerThanACellOrWiderThanTheGhosts) {
   EXPECT_THROW(VoidFraction(grid, 0.5 * widest_cell(grid)), InputError);
   EXPECT_THROW(VoidFraction(grid, 0.03), InputError);
   EXPECT_THROW(VoidFraction(grid, widest_cell(grid), 1.5), InputError);
+}
+
+// The kernel's transpose (kernel_mean): summed over the particles, V_p times the mean of a cell
+// field over each particle's kernel is sum_c (1 - eps_c) V_c f_c, to rounding, next to walls and
+// across periodic sides, on every number of ranks: the identity that makes a pressure-gradient
+// force taken through the kernel conservative against the gas's -eps grad p (docs/coupling.md,
+// "Tried, not landed").
+TEST(VoidFraction, KernelMeanIsTheTransposeOfTheSpread) {
+  const auto grid = bed_grid(MPI_COMM_WORLD);
+  VoidFraction field(grid, widest_cell(grid));
+  Scatter scatter;
+  scatter.add_to(field, grid);
+  field.assemble();
+  ASSERT_EQ(field.clamped(), 0);  // a held cell breaks the identity
+  PetscVecHandle f;
+  PETSC_CHECK(DMCreateGlobalVector(grid.dm(), f.out()));
+  {
+    flow::OwnedField values(grid.dm(), f);
+    const flow::IndexRange& o = grid.owned();
+    for (int k = o.begin[2]; k < o.end[2]; ++k)
+      for (int j = o.begin[1]; j < o.end[1]; ++j)
+        for (int i = o.begin[0]; i < o.end[0]; ++i)
+          values(i, j, k) = 1 + std::sin(0.7 * i + 1.3 * j) * std::cos(0.9 * k) + 0.1 * j;
+  }
+  const flow::LocalField ghosted(grid.dm(), f);
+  double sums[2] = {0, 0};  // over the particles; over the cells
+  scatter.for_each(grid, false, [&](const dem::ParticleType& t, const Vec3& x, const Quat& q) {
+    sums[0] += t.mass / t.density * field.kernel_mean(t, x, q, ghosted);
+  });
+  {
+    const flow::OwnedField solid(grid.dm(), field.solid_fraction());
+    const flow::OwnedField values(grid.dm(), f);
+    const flow::IndexRange& o = grid.owned();
+    for (int k = o.begin[2]; k < o.end[2]; ++k)
+      for (int j = o.begin[1]; j < o.end[1]; ++j)
+        for (int i = o.begin[0]; i < o.end[0]; ++i)
+          sums[1] += solid(i, j, k) * values(i, j, k) * grid.axis(0).width(i) *
+                     grid.axis(1).width(j) * grid.axis(2).width(k);
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  std::printf("sum V_p <f>_p %.15e, sum (1 - eps) V f %.15e (%.1e)\n", sums[0], sums[1],
+              sums[0] / sums[1] - 1);
+  EXPECT_NEAR(sums[0], sums[1], 1e-13 * std::abs(sums[1]));
 }
 
 TEST(VoidFraction, SameFieldOnEveryNumberOfRanks) {
