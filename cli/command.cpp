@@ -98,6 +98,7 @@ namespace {
 // the default; the forcing passes were a fixed three before they followed a tolerance.
 const std::vector<std::string> keys_added_later = {
     "coupling.volume_averaged_model = \"A\"",
+    "coupling.pressure_force = \"interpolated\"",
     "ibm.max_iterations = 3",
     "ibm.pass_tolerance = 0.0",
 };

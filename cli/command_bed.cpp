@@ -162,9 +162,11 @@ int run_bed(const BedOptions& options) {
   coupling::PointParticleCoupling& coupler = *particles.coupling;
   coupler.enable_volume_averaging({.kernel_half_width = bed.kernel_half_width,
                                    .minimum_voidage = bed.minimum_voidage,
-                                   .model = bed.model});
+                                   .model = bed.model,
+                                   .pressure_force = bed.pressure_force});
   coupling::BedStatistics statistics(grid, bed.density, -gravity.z(), c.real("output.probe_height"),
                                      c.real("output.bed_height_fraction"));
+  statistics.set_pressure_force(bed.pressure_force);
   coupling::BedMomentumBalance balance(dem, grid.axis(0).length() * grid.axis(1).length());
 
   const std::string case_text = c.resolved_toml();
@@ -182,13 +184,14 @@ int run_bed(const BedOptions& options) {
   const double weight = bed_weight_per_area(dem, bed, -gravity.z());
   spdlog::info(
       "bed {:.4g} x {:.4g} x {:.4g} m, {} x {} x {} = {} cells, inflow {:g} m/s; {} particles "
-      "({:.4g} Pa of weight over the distributor), {} coupling (model {}), voidage law {}, "
+      "({:.4g} Pa of weight over the distributor), {} coupling (model {}{}), voidage law {}, "
       "kernel b = {:.3g} m; dt = {:.4g} s with {} DEM sub-steps ({}); upwinding {:g}",
       grid.axis(0).length(), grid.axis(1).length(), grid.axis(2).length(), grid.cells(0),
       grid.cells(1), grid.cells(2), grid.cell_count(), bed.inflow_velocity,
       dem.energies().particles, weight, c.string("coupling.mode"),
-      c.string("coupling.volume_averaged_model"), c.string("coupling.voidage_law"),
-      bed.kernel_half_width, dt, coupler.sub_steps(),
+      c.string("coupling.volume_averaged_model"),
+      bed.pressure_force == coupling::PressureForce::kernel ? ", the kernel's pressure force" : "",
+      c.string("coupling.voidage_law"), bed.kernel_half_width, dt, coupler.sub_steps(),
       particles.dem.steps_per_contact < 1e100
           ? fmt::format("a contact in {:.0f}", particles.dem.steps_per_contact)
           : std::string("no soft contacts"),
@@ -297,6 +300,7 @@ int run_bed(const BedOptions& options) {
   summary["particles"] = {{"count", particle_count},
                           {"coupling", c.string("coupling.mode")},
                           {"voidage_law", c.string("coupling.voidage_law")},
+                          {"pressure_force", c.string("coupling.pressure_force")},
                           {"correlations", particles.correlations},
                           {"sub_steps", coupler.sub_steps()},
                           {"below_range", range[0]},

@@ -11,6 +11,7 @@ add_library(shapeflow_coupling
   grid_fluid.cpp
   momentum_source.cpp
   void_fraction.cpp
+  kernel_pressure_gradient.cpp
   point_particle_coupling.cpp
   particle_case.cpp
   channel_particle_statistics.cpp

@@ -74,6 +74,13 @@ void declare_bed_keys(Schema& s) {
           "Zhou et al. 2010's momentum form: A, the gas keeps -eps grad p and the particles feel "
           "-V_p grad p; B, the gas -grad p and the particles their drag over eps and Archimedes' "
           "upthrust");
+  s.string("coupling.pressure_force")
+      .one_of(pressure_force_names())
+      .by_default(std::string("interpolated"))
+      .describe(
+          "model A's pressure-gradient force: interpolated at the particles' centres, or "
+          "\"kernel\", the cells' gradients over the void fraction's kernel, which conserves the "
+          "momentum between the phases exactly (docs/coupling.md, \"A conservative model A\")");
   s.real("run.end_time").with_unit("s").positive().describe("simulated time");
   s.real("run.time_step")
       .with_unit("s")
@@ -169,6 +176,12 @@ BedSetup build_bed(const Case& c, MPI_Comm comm) {
                        bed.kernel_half_width, widest, 2 * narrowest));
   bed.minimum_voidage = c.real("coupling.minimum_voidage");
   bed.model = volume_averaged_model(c.string("coupling.volume_averaged_model"));
+  bed.pressure_force = pressure_force(c.string("coupling.pressure_force"));
+  if (bed.pressure_force == PressureForce::kernel &&
+      bed.model != flow::NavierStokes::VolumeAveragedModel::a)
+    c.fail("coupling.pressure_force",
+           "\"kernel\" is model A's pressure-gradient force; model B's particles feel "
+           "Archimedes' upthrust instead");
 
   flow::FlowSettings& s = bed.settings;
   s.viscosity = c.real("flow.viscosity");

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "core/input/case_file.hpp"
+#include "coupling/kernel_pressure_gradient.hpp"
 #include "flow/navier_stokes.hpp"
 
 namespace shapeflow::coupling {
@@ -22,6 +23,7 @@ struct BedSetup {
   int statistics_every = 1;
   double kernel_half_width = 0, minimum_voidage = 0.2;
   flow::NavierStokes::VolumeAveragedModel model = flow::NavierStokes::VolumeAveragedModel::a;
+  PressureForce pressure_force = PressureForce::interpolated;  // model A's
 };
 
 void declare_bed_keys(Schema& schema);

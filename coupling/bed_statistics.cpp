@@ -39,10 +39,14 @@ BedStatistics::BedStatistics(const flow::StaggeredGrid& grid, double gas_density
 // below the centres go to the faces above them, so the gas's momentum balance closes at the
 // lowest centres. In the study's beds this measures the gas's share of the particles' momentum
 // balance to 1.3% of the weight in either model, 0.2 to 0.6% in the full bed (the lowest cells'
-// own missed 1.8 to 5.4% in model A; continued, model B's overshot by 7.5%).
+// own missed 1.8 to 5.4% in model A; continued, model B's overshot by 7.5%). Model A with the
+// kernel's pressure force (coupling/kernel_pressure_gradient.hpp): the side adds no gradient and
+// the beads' drag below the centres goes to the faces above them, so it closes there too.
 double BedStatistics::below_lowest_centres(const flow::NavierStokes& flow, double lowest,
                                            double next) const {
-  if (flow.volume_averaged_model() == flow::NavierStokes::VolumeAveragedModel::b) return 0;
+  if (flow.volume_averaged_model() == flow::NavierStokes::VolumeAveragedModel::b ||
+      pressure_force_ == PressureForce::kernel)
+    return 0;
   const flow::Axis& z = grid_.axis(2);
   return (z.lower() - z.centre(0)) / (z.centre(1) - z.centre(0)) * (next - lowest);
 }

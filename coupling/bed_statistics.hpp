@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "coupling/kernel_pressure_gradient.hpp"
 #include "coupling/void_fraction.hpp"
 #include "dem/system.hpp"
 #include "flow/navier_stokes.hpp"
@@ -49,6 +50,9 @@ class BedStatistics {
   // height.
   BedStatistics(const flow::StaggeredGrid& grid, double gas_density, double gravity,
                 double probe_height, double height_fraction);
+  // Model A's particles feel the pressure below the lowest centres (interpolated, the default)
+  // or not (kernel: the side contributes no gradient); the pressure drop reads as they do.
+  void set_pressure_force(PressureForce form) { pressure_force_ = form; }
   // Collective.
   BedReading read(const flow::NavierStokes& flow, const dem::DemSystem& dem) const;
   // One sample of the time averages. Collective.
@@ -69,6 +73,7 @@ class BedStatistics {
 
   const flow::StaggeredGrid& grid_;
   double density_, gravity_, probe_height_, height_fraction_;
+  PressureForce pressure_force_ = PressureForce::interpolated;
   long samples_ = 0;
   std::vector<double> map_sums_;  // nz x nx
   // cosine bins, then sums of |a.x|, |a.y|, |a.z| and the count of oriented particles

@@ -8,6 +8,16 @@ void set_hydrodynamic_loads(dem::DemSystem& system,
                             const std::vector<const HydrodynamicModel*>& models,
                             const FluidSampler& fluid, correlations::RangeCounters& counters,
                             DragSplit* split, LoadForm form) {
+  const dem::Particles& p = system.particles;
+  set_hydrodynamic_loads(
+      system, models, [&](std::size_t i) { return fluid(p.position[i]); }, counters, split, form);
+}
+
+void set_hydrodynamic_loads(dem::DemSystem& system,
+                            const std::vector<const HydrodynamicModel*>& models,
+                            const ParticleFluidSampler& fluid,
+                            correlations::RangeCounters& counters, DragSplit* split,
+                            LoadForm form) {
   dem::Particles& p = system.particles;
   if (models.size() != system.types().size())
     throw Error("hydrodynamic loads: one model per particle type is needed");
@@ -23,7 +33,7 @@ void set_hydrodynamic_loads(dem::DemSystem& system,
       continue;
     }
     const ParticleMotion motion{p.velocity[i], system.omega_world(i), p.orientation[i]};
-    const FluidAtParticle at = fluid(p.position[i]);
+    const FluidAtParticle at = fluid(i);
     HydrodynamicLoads loads = model->loads(at, motion, counters);
     if (form == LoadForm::model_b) loads.drag /= at.voidage;
     p.external_force[i] = loads.force();

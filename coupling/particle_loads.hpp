@@ -12,6 +12,8 @@
 namespace shapeflow::coupling {
 
 using FluidSampler = std::function<FluidAtParticle(const Vec3& position)>;
+// The fluid at particle i (of the DEM's particles), for what depends on more than its centre.
+using ParticleFluidSampler = std::function<FluidAtParticle(std::size_t particle)>;
 
 // What the fluid's side of two-way coupling needs of each particle's loads (same order as the
 // particles): the drag as beta (u - v), beta = F_D . (u - v) / |u - v|^2 (kg/s; 0 at no slip), and
@@ -32,5 +34,10 @@ void set_hydrodynamic_loads(dem::DemSystem& system,
                             const std::vector<const HydrodynamicModel*>& models,
                             const FluidSampler& fluid, correlations::RangeCounters& counters,
                             DragSplit* split = nullptr, LoadForm form = LoadForm::model_a);
+void set_hydrodynamic_loads(dem::DemSystem& system,
+                            const std::vector<const HydrodynamicModel*>& models,
+                            const ParticleFluidSampler& fluid,
+                            correlations::RangeCounters& counters, DragSplit* split = nullptr,
+                            LoadForm form = LoadForm::model_a);
 
 }  // namespace shapeflow::coupling

@@ -77,6 +77,11 @@ void PointParticleCoupling::enable_volume_averaging(const VolumeAveraging& setti
   flow_.set_volume_averaged_model(settings.model);
   load_form_ = settings.model == flow::NavierStokes::VolumeAveragedModel::b ? LoadForm::model_b
                                                                             : LoadForm::model_a;
+  if (load_form_ == LoadForm::model_b && settings.pressure_force == PressureForce::kernel)
+    throw InputError(
+        "the kernel's pressure-gradient force is model A's: model B's particles feel Archimedes' "
+        "upthrust instead");
+  pressure_force_ = settings.pressure_force;
   update_void_fraction();  // the start's voidage: eps^n = eps^(n+1) on the first step
 }
 
@@ -90,7 +95,8 @@ void PointParticleCoupling::update_void_fraction() {
   flow_.set_voidage(void_fraction_->voidage());
 }
 
-void PointParticleCoupling::set_loads(const GridFluid& fluid) {
+void PointParticleCoupling::set_loads(const GridFluid& fluid,
+                                      const KernelPressureGradient* kernel_gradient) {
   if (load_form_ == LoadForm::model_b) {
     // Model B: the particles feel Archimedes' upthrust, the pressure gradient of the fluid at
     // rest under its body force (gravity), not the flow's.
@@ -103,6 +109,19 @@ void PointParticleCoupling::set_loads(const GridFluid& fluid) {
           return at;
         },
         counters_, &drag_split_, load_form_);
+    return;
+  }
+  if (kernel_gradient) {
+    const dem::Particles& p = dem_.particles;
+    set_hydrodynamic_loads(
+        dem_, model_pointers_,
+        [&](std::size_t i) {
+          FluidAtParticle at = fluid.at(p.position[i]);
+          at.pressure_gradient = kernel_gradient->at(dem_.types()[std::size_t(p.type[i])],
+                                                     p.position[i], p.orientation[i]);
+          return at;
+        },
+        counters_, &drag_split_);
     return;
   }
   set_hydrodynamic_loads(
@@ -136,10 +155,15 @@ void PointParticleCoupling::step() {
   {
     // The fluid at t^n (its voidage too), frozen over the step.
     const GridFluid fluid(flow_, *scheme_, density_, flow_.voidage());
+    std::unique_ptr<const KernelPressureGradient> kernel_gradient;
+    if (void_fraction_ && load_form_ == LoadForm::model_a &&
+        pressure_force_ == PressureForce::kernel)
+      kernel_gradient = std::make_unique<const KernelPressureGradient>(
+          flow_.grid(), flow_.pressure_field(), density_, *void_fraction_);
     if (two_way) source_.clear();
     for (int s = 0; s < sub_steps_; ++s) {
       if (s % loads_every_ == 0) {
-        set_loads(fluid);
+        set_loads(fluid, kernel_gradient.get());
         // Volume-averaged: the held loads' reactions at once, at the positions where they were
         // evaluated (the drag's split is per particle in this order, which a migration changes);
         // dilute flow spreads each sub-step's at the particles' place then.

@@ -26,6 +26,7 @@
 
 #include "coupling/forces/hydrodynamic_model.hpp"
 #include "coupling/interpolation/interpolation.hpp"
+#include "coupling/kernel_pressure_gradient.hpp"
 #include "coupling/momentum_source.hpp"
 #include "coupling/particle_loads.hpp"
 #include "coupling/void_fraction.hpp"
@@ -58,6 +59,9 @@ struct VolumeAveraging {
   double minimum_voidage = 0.2;
   // Zhou et al. 2010's model A or B (flow/navier_stokes.hpp, coupling/particle_loads.hpp).
   flow::NavierStokes::VolumeAveragedModel model = flow::NavierStokes::VolumeAveragedModel::a;
+  // Model A's pressure-gradient force: interpolated at the particles' centres, or through the
+  // void fraction's kernel, conservative to rounding (coupling/kernel_pressure_gradient.hpp).
+  PressureForce pressure_force = PressureForce::interpolated;
 };
 // "A" or "B"
 flow::NavierStokes::VolumeAveragedModel volume_averaged_model(const std::string& name);
@@ -97,7 +101,8 @@ class PointParticleCoupling {
   const CouplingTimings& timings() const { return timings_; }
 
  private:
-  void set_loads(const class GridFluid& fluid);
+  // `kernel_gradient`: model A's conservative pressure-gradient force, or nullptr.
+  void set_loads(const class GridFluid& fluid, const KernelPressureGradient* kernel_gradient);
   void spread_reactions(int sub_steps);
 
   CoupledFlow& flow_;
@@ -112,6 +117,7 @@ class PointParticleCoupling {
   std::unique_ptr<VoidFraction> void_fraction_;
   DragSplit drag_split_;
   LoadForm load_form_ = LoadForm::model_a;
+  PressureForce pressure_force_ = PressureForce::interpolated;
   bool hold_particles_ = false;
   correlations::RangeCounters counters_;
   CouplingTimings timings_;

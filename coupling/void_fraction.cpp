@@ -159,26 +159,46 @@ void VoidFraction::add_particle(const dem::ParticleType& type, const Vec3& x, co
     add_sphere(x + q * s.centre, volume * s.radius * s.radius * s.radius / spheres);
 }
 
-double VoidFraction::sphere_mean(const Vec3& x, const flow::LocalField& field) const {
+void VoidFraction::add_sphere_means(const Vec3& x, double scale,
+                                    const flow::LocalField* const* fields, int count,
+                                    double* means) const {
   const std::array<Weights, 3> w = sphere_weights(x);
-  double mean = 0;
   for (int k = 0; k < w[2].count; ++k)
     for (int j = 0; j < w[1].count; ++j)
-      for (int i = 0; i < w[0].count; ++i)
-        mean += field(w[0].first + i, w[1].first + j, w[2].first + k) * w[0].w[std::size_t(i)] *
-                w[1].w[std::size_t(j)] * w[2].w[std::size_t(k)];
-  return mean;
+      for (int i = 0; i < w[0].count; ++i) {
+        const double weight =
+            scale * w[0].w[std::size_t(i)] * w[1].w[std::size_t(j)] * w[2].w[std::size_t(k)];
+        for (int f = 0; f < count; ++f)
+          means[f] += weight * (*fields[f])(w[0].first + i, w[1].first + j, w[2].first + k);
+      }
+}
+
+template <int N>
+std::array<double, N> VoidFraction::particle_means(
+    const dem::ParticleType& type, const Vec3& x, const Quat& q,
+    const std::array<const flow::LocalField*, N>& fields) const {
+  std::array<double, N> means{};
+  if (type.is_sphere) {
+    add_sphere_means(x, 1.0, fields.data(), N, means.data());
+    return means;
+  }
+  double spheres = 0;
+  for (const auto& s : type.spheres) spheres += s.radius * s.radius * s.radius;
+  for (const auto& s : type.spheres)  // each sphere's share of the volume, as add_particle's
+    add_sphere_means(x + q * s.centre, s.radius * s.radius * s.radius / spheres, fields.data(), N,
+                     means.data());
+  return means;
 }
 
 double VoidFraction::kernel_mean(const dem::ParticleType& type, const Vec3& x, const Quat& q,
                                  const flow::LocalField& field) const {
-  if (type.is_sphere) return sphere_mean(x, field);
-  double spheres = 0;
-  for (const auto& s : type.spheres) spheres += s.radius * s.radius * s.radius;
-  double mean = 0;  // each sphere's share of the volume, as add_particle spreads it
-  for (const auto& s : type.spheres)
-    mean += sphere_mean(x + q * s.centre, field) * s.radius * s.radius * s.radius / spheres;
-  return mean;
+  return particle_means<1>(type, x, q, {&field})[0];
+}
+
+Vec3 VoidFraction::kernel_mean(const dem::ParticleType& type, const Vec3& x, const Quat& q,
+                               const std::array<const flow::LocalField*, 3>& fields) const {
+  const std::array<double, 3> m = particle_means<3>(type, x, q, fields);
+  return {m[0], m[1], m[2]};
 }
 
 void VoidFraction::assemble() {

@@ -39,9 +39,12 @@ class VoidFraction {
   // spreads it, sum_c w_c f_c with the weights add_particle uses (ghosted values, this rank's
   // particles). Summed over the particles, V_p times it is sum_c (1 - eps_c) V_c f_c exactly
   // (without held cells): the pressure-gradient force of a conservative model A
-  // (docs/coupling.md, "Tried, not landed"). Independent of clear()/assemble().
+  // (coupling/kernel_pressure_gradient.hpp). Independent of clear()/assemble().
   double kernel_mean(const dem::ParticleType& type, const Vec3& x, const Quat& q,
                      const flow::LocalField& field) const;
+  // The same of three fields at once (a vector's components), the weights found once.
+  Vec3 kernel_mean(const dem::ParticleType& type, const Vec3& x, const Quat& q,
+                   const std::array<const flow::LocalField*, 3>& fields) const;
   // Sums the contributions held as ghosts into their owners; then the fields are read.
   // Collective.
   void assemble();
@@ -61,7 +64,12 @@ class VoidFraction {
   };
   Weights weights(int d, double x) const;
   std::array<Weights, 3> sphere_weights(const Vec3& x) const;  // checked to lie in the ghosts
-  double sphere_mean(const Vec3& x, const flow::LocalField& field) const;
+  // Adds scale times the kernel's mean of each of `count` fields at x to means[0 .. count - 1].
+  void add_sphere_means(const Vec3& x, double scale, const flow::LocalField* const* fields,
+                        int count, double* means) const;
+  template <int N>
+  std::array<double, N> particle_means(const dem::ParticleType& type, const Vec3& x, const Quat& q,
+                                       const std::array<const flow::LocalField*, N>& fields) const;
 
   const flow::StaggeredGrid& grid_;
   double half_width_, minimum_voidage_;

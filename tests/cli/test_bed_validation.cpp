@@ -4,7 +4,8 @@
 // (Kunii & Levenspiel 1991, Fluidization Engineering, ch. 3), less what the walls carry; and the
 // bed stands higher than packed. The demo's slice of the bed of studies/fluidized-bed/: 2,000
 // beads of 1.545 mm in 30 x 8 x 150 mm, air at 0.9 m/s (1.8 U_mf by Wen & Yu), 0.6 s, averages
-// over the last 0.3 s (a minute on one core).
+// over the last 0.3 s (a minute on one core); model A with its pressure-gradient force
+// interpolated (the case's) and through the kernel (coupling.pressure_force = "kernel").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,15 +19,20 @@
 namespace shapeflow {
 namespace {
 
-TEST(BedValidation, AFluidizedBedCarriesItsWeight) {
-  const auto dir = test::fresh_temp_dir("bed-validation");
+class BedValidation : public testing::TestWithParam<std::string> {};
+
+TEST_P(BedValidation, AFluidizedBedCarriesItsWeight) {
+  const std::string form = GetParam();
+  const auto dir = test::fresh_temp_dir("bed-validation-" + form);
   const std::string study = std::string(SHAPEFLOW_SOURCE_DIR) + "/studies/fluidized-bed/";
   const auto r = test::run(
       "bed " + study + "spheres.toml -o " + (dir / "bed").string() +
       " --set 'bed.size=[0.03,0.008,0.15]' --set 'bed.cells=[10,3,50]' --set run.end_time=0.6"
       " --set run.statistics_start=0.3 --set output.probe_height=0.015"
       " --set output.checkpoint_every=0 --set output.fields_every=0"
-      " --set types.beads.count=2000 --set 'types.beads.region_upper=[0.03,0.008,0.1]'");
+      " --set types.beads.count=2000 --set 'types.beads.region_upper=[0.03,0.008,0.1]'"
+      " --set coupling.pressure_force=" +
+      form);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto s = nlohmann::json::parse(std::ifstream(dir / "bed" / "summary.json"));
   const double carried = s["pressure_drop_over_weight"].get<double>();
@@ -66,11 +72,18 @@ TEST(BedValidation, AFluidizedBedCarriesItsWeight) {
   // go to the next faces up, and below those cells' centres the pressure is the line the beads
   // there feel (model A; coupling/bed_statistics.cpp), not a solved one. So the pressure drop
   // misses the gas's share by at most the weight of those beads (a bead's gas force about its
-  // weight), counted in the final snapshot.
-  EXPECT_NEAR(s["pressure_drop_mean"].get<double>(), gas, lowest * weight);
+  // weight), counted in the final snapshot. Through the kernel the particles' pressure force is
+  // what the gas's pressure loses, exactly (coupling/kernel_pressure_gradient.hpp): the two
+  // differ by the time averages of an unsteady bed alone, held to 1% (the minimum-fluidization
+  // test's plateau: 0.5%, in model B too; measured here 0.3%).
+  const double tolerance = form == "kernel" ? 0.01 : lowest;
+  EXPECT_NEAR(s["pressure_drop_mean"].get<double>(), gas, tolerance * weight);
   EXPECT_GT(height, packed);  // expanded, bubbling
   EXPECT_GT(s["probe_pressure_std"].get<double>(), 0.05 * s["probe_pressure_mean"].get<double>());
 }
+
+INSTANTIATE_TEST_SUITE_P(PressureForces, BedValidation, testing::Values("interpolated", "kernel"),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace shapeflow

@@ -255,6 +255,9 @@ TEST_F(BedCommand, RefusesBadInputBeforeAnyOutput) {
       {replace(bed, "nonuniformity = 0.1", "nonuniformity = 0.7"), "bed.distributor_nonuniformity"},
       {bed + "\n[coupling]\nvoidage_law = \"no-such-law\"\n", "coupling.voidage_law"},
       {bed + "\n[coupling]\nmode = \"one-way\"\n", "coupling.mode"},
+      {bed + "\n[coupling]\npressure_force = \"kernal\"\n", "coupling.pressure_force"},
+      {bed + "\n[coupling]\nvolume_averaged_model = \"B\"\npressure_force = \"kernel\"\n",
+       "coupling.pressure_force"},
       {replace(bed, "probe_height = 0.015", "probe_height = 0.2"), "output.probe_height"},
   };
   for (std::size_t k = 0; k < cases.size(); ++k) {

@@ -3,6 +3,7 @@ shapeflow_test(test_coupling_unit LABELS unit RANKS 1 LIBRARIES shapeflow_coupli
   test_grid_fluid.cpp
   test_momentum_source.cpp
   test_void_fraction.cpp
+  test_kernel_pressure_gradient.cpp
   test_point_particle_coupling.cpp
   test_fixed_bed.cpp
   test_distributor.cpp
@@ -21,6 +22,7 @@ shapeflow_test(test_coupling_mpi LABELS unit RANKS 2 LIBRARIES shapeflow_couplin
   test_grid_fluid.cpp
   test_momentum_source.cpp
   test_void_fraction.cpp
+  test_kernel_pressure_gradient.cpp
   test_point_particle_coupling.cpp
   test_fixed_bed.cpp
   test_bed_statistics.cpp)

@@ -2,11 +2,17 @@
 // Helpers shared by the coupling tests.
 #include <array>
 #include <memory>
+#include <ostream>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "core/math.hpp"
 #include "core/shapes/primitives.hpp"
+#include "coupling/kernel_pressure_gradient.hpp"
+#include "coupling/void_fraction.hpp"
 #include "dem/system.hpp"
+#include "flow/navier_stokes.hpp"
 #include "flow/staggered_grid.hpp"
 
 namespace shapeflow::coupling::test {
@@ -20,6 +26,17 @@ inline bool in_my_cells(const flow::StaggeredGrid& grid, const Vec3& x) {
   return mine;
 }
 
+// Zhou et al. 2010's momentum form, and model A's pressure-gradient force: a test parameter.
+struct MomentumForm {
+  flow::NavierStokes::VolumeAveragedModel model;
+  PressureForce pressure_force = PressureForce::interpolated;
+  std::string name() const {
+    if (model == flow::NavierStokes::VolumeAveragedModel::b) return "B";
+    return pressure_force == PressureForce::kernel ? "A_kernel" : "A";
+  }
+  friend void PrintTo(const MomentumForm& form, std::ostream* out) { *out << form.name(); }
+};
+
 // A column of gas blown upward at `superficial` through its bottom (z) and out of its top,
 // periodic sideways: the bed's distributor without the bed case's walls. x and y must be
 // periodic axes.
@@ -29,6 +46,37 @@ inline flow::StaggeredGrid upward_column(std::array<flow::Axis, 3> axes, double 
   sides.side[2][1] = flow::BoundaryCondition::outflow(Vec3(0, 0, superficial));
   return flow::StaggeredGrid(MPI_COMM_WORLD, std::move(axes), sides);
 }
+
+// 400 spheres and spheroid clumps (AR 3) at random in a box of `size` from the origin (by
+// default the void fraction tests' 80 x 60 x 50 mm), many within a kernel of a side; every rank
+// draws the same and visits those in its cells.
+struct ParticleScatter {
+  dem::ParticleType sphere = dem::make_particle_type("s", Sphere(1e-3), 1, 2500, 0);
+  dem::ParticleType rod =
+      dem::make_particle_type("rod", Spheroid::from_d_eq(2e-3, 3.0), 8, 2500, 0);
+  Vec3 size = Vec3(0.08, 0.06, 0.05);
+  double volume = 0;  // of all particles, over all ranks
+  // Calls visit(type, x, q) for each particle in this rank's cells (every one if `all`).
+  template <class Visit>
+  void for_each(const flow::StaggeredGrid& grid, bool all, Visit visit) {
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    volume = 0;
+    for (int n = 0; n < 400; ++n) {
+      const Vec3 x(size.x() * u(random), 0.001 + (size.y() - 0.002) * u(random),
+                   size.z() * u(random));
+      const Quat q(Eigen::AngleAxisd(6 * u(random), Vec3(u(random), u(random), 1).normalized()));
+      const dem::ParticleType& t = n % 4 == 0 ? rod : sphere;
+      volume += t.mass / t.density;
+      if (all || in_my_cells(grid, x)) visit(t, x, q);
+    }
+  }
+  void add_to(VoidFraction& field, const flow::StaggeredGrid& grid, bool all = false) {
+    for_each(grid, all, [&](const dem::ParticleType& t, const Vec3& x, const Quat& q) {
+      field.add_particle(t, x, q);
+    });
+  }
+};
 
 inline dem::Domain box_of(const flow::StaggeredGrid& grid) {
   dem::Domain domain;

@@ -111,14 +111,21 @@ struct ForceForms {
 };
 
 ForceForms force_forms(const CoupledFlow& flow, const dem::DemSystem& dem,
-                       const HydrodynamicModel& loads_model) {
+                       const HydrodynamicModel& loads_model, const VoidFraction* kernel) {
   const auto scheme = make_interpolation("trilinear");
   const GridFluid fluid(flow, *scheme, rho_f, flow.voidage());
+  std::unique_ptr<KernelPressureGradient> kernel_gradient;  // model A's conservative form
+  if (kernel)
+    kernel_gradient = std::make_unique<KernelPressureGradient>(flow.grid(), flow.pressure_field(),
+                                                               rho_f, *kernel);
   correlations::RangeCounters counters;
   const double upthrust = rho_f * pi * d * d * d / 6 * g;
   double sums[4] = {0, 0, 0, 0};
   for (std::size_t i = 0; i < dem.particles.size(); ++i) {
-    const FluidAtParticle at = fluid.at(dem.particles.position[i]);
+    FluidAtParticle at = fluid.at(dem.particles.position[i]);
+    if (kernel_gradient)
+      at.pressure_gradient = kernel_gradient->at(dem.types()[0], dem.particles.position[i],
+                                                 dem.particles.orientation[i]);
     const HydrodynamicLoads l = loads_model.loads(
         at, ParticleMotion{.orientation = dem.particles.orientation[i]}, counters);
     const double a = l.drag.z() + l.pressure.z() - upthrust, b = l.drag.z() / at.voidage;
@@ -139,8 +146,10 @@ struct Stage {
 
 using Model = flow::NavierStokes::VolumeAveragedModel;
 
+using Form = test::MomentumForm;
+
 // Runs the bed at superficial velocity U for `duration`.
-Stage run_stage(dem::DemSystem& dem, double inflow, double duration, Model model, double weight) {
+Stage run_stage(dem::DemSystem& dem, double inflow, double duration, Form form, double weight) {
   const auto grid = bed_grid(inflow);
   flow::FlowSettings settings;
   settings.viscosity = mu / rho_f;
@@ -154,9 +163,12 @@ Stage run_stage(dem::DemSystem& dem, double inflow, double duration, Model model
       FluidProperties{rho_f, mu}, false, correlations::make_voidage_law("ergun-wen-yu"));
   PointParticleCoupling coupling(flow, dem, {loads_model}, CouplingMode::four_way,
                                  make_interpolation("trilinear"), rho_f, 0.0);
-  coupling.enable_volume_averaging(
-      {.kernel_half_width = 2 * h, .minimum_voidage = 0.2, .model = model});
-  const BedStatistics bed(grid, rho_f, g, 0.5 * up * h, 0.99);
+  coupling.enable_volume_averaging({.kernel_half_width = 2 * h,
+                                    .minimum_voidage = 0.2,
+                                    .model = form.model,
+                                    .pressure_force = form.pressure_force});
+  BedStatistics bed(grid, rho_f, g, 0.5 * up * h, 0.99);
+  bed.set_pressure_force(form.pressure_force);
   const int steps = int(std::lround(duration / settings.time_step));
   const int first_sample = (steps + 1) / 2;  // the second half
   for (int n = 0; n < first_sample; ++n) coupling.step();
@@ -167,15 +179,18 @@ Stage run_stage(dem::DemSystem& dem, double inflow, double duration, Model model
     sum += bed.read(flow, dem).pressure_drop;
   }
   return {sum / (steps - first_sample), balance.read(dem, weight).gas,
-          force_forms(flow, dem, *loads_model)};
+          force_forms(
+              flow, dem, *loads_model,
+              form.pressure_force == PressureForce::kernel ? coupling.void_fraction() : nullptr)};
 }
 
 // In both of Zhou et al. 2010's momentum forms (their fixed and fluidized beds agree in steady
-// uniform flow; the sweep's stages are nearly so).
-class MinimumFluidisation : public testing::TestWithParam<Model> {};
+// uniform flow; the sweep's stages are nearly so), and model A with its pressure-gradient force
+// through the kernel.
+class MinimumFluidisation : public testing::TestWithParam<Form> {};
 
 TEST_P(MinimumFluidisation, PressureDropSweepGivesErgunsMinimumFluidisationVelocity) {
-  const Model model = GetParam();
+  const Form form = GetParam();
   const double dem_dt = 1e-5;  // a tenth of the Hertz contact time at 0.3 m/s
   const auto settle_grid = bed_grid(0.1);
   auto dem = poured_bed(settle_grid, dem_dt);
@@ -195,7 +210,7 @@ TEST_P(MinimumFluidisation, PressureDropSweepGivesErgunsMinimumFluidisationVeloc
   const std::vector<double> fixed{0.15, 0.25, 0.35};
   std::vector<double> drop;
   for (double u : fixed) {
-    const Stage stage = run_stage(*dem, u, 0.05, model, weight);
+    const Stage stage = run_stage(*dem, u, 0.05, form, weight);
     drop.push_back(stage.drop);
     const ForceForms& f = stage.forms;
     std::printf(
@@ -204,12 +219,14 @@ TEST_P(MinimumFluidisation, PressureDropSweepGivesErgunsMinimumFluidisationVeloc
         u, stage.drop, stage.drop / weight, stage.gas / weight, f.model_a / weight,
         f.model_b / weight, f.model_a_low / weight, f.model_b_low / weight);
     // Model B's particles receive what the gas loses: its pressure drop from the lowest centres
-    // (bed_statistics.cpp) is their force, to the time average's noise (measured 0.0-0.2%).
-    // Model A's particles below the lowest centres feel the pressure gradient continued to the
-    // distributor (grid_fluid.cpp), where the gas has no momentum equation: their force exceeds
-    // the gas's loss, and model A's reading is 2.5% above it (docs/coupling.md, "Models A and B
-    // at the distributor"). Printed, not held.
-    if (model == Model::b) {
+    // (bed_statistics.cpp) is their force, to the time average's noise (measured 0.0-0.2%); so
+    // do model A's with the kernel's pressure force, which conserves the momentum between the
+    // phases exactly (coupling/kernel_pressure_gradient.hpp). Model A's particles below the
+    // lowest centres feel the pressure gradient interpolated and continued to the distributor
+    // (grid_fluid.cpp), where the gas has no momentum equation: their force exceeds the gas's
+    // loss, and model A's reading is 2.5% above it (docs/coupling.md, "Models A and B at the
+    // distributor"). Printed, not held.
+    if (form.model == Model::b || form.pressure_force == PressureForce::kernel) {
       EXPECT_NEAR(stage.drop / stage.gas, 1.0, 0.005);
     }
   }
@@ -223,7 +240,7 @@ TEST_P(MinimumFluidisation, PressureDropSweepGivesErgunsMinimumFluidisationVeloc
   const double det = s22 * s33 - s23 * s23;
   const double a = (r2 * s33 - r3 * s23) / det, b = (s22 * r3 - s23 * r2) / det;
   const double u_mf = (-a + std::sqrt(a * a + 4 * b * weight)) / (2 * b);
-  const Stage plateau = run_stage(*dem, 0.8, 0.3, model, weight);
+  const Stage plateau = run_stage(*dem, 0.8, 0.3, form, weight);
   const double fluidised = plateau.drop;
   std::printf(
       "U 0.80 m/s: dp %.1f Pa (%.4f of the weight); the gas's share of the particles' balance "
@@ -240,7 +257,7 @@ TEST_P(MinimumFluidisation, PressureDropSweepGivesErgunsMinimumFluidisationVeloc
   std::printf(
       "model %s: U_mf %.3f m/s; Ergun at eps %.3f: %.3f m/s (%+.1f%%); Wen-Yu: %.3f m/s "
       "(%+.1f%%)\n",
-      model == Model::a ? "A" : "B", u_mf, eps, u_ergun, 100 * (u_mf / u_ergun - 1), u_wen_yu,
+      form.name().c_str(), u_mf, eps, u_ergun, 100 * (u_mf / u_ergun - 1), u_wen_yu,
       100 * (u_mf / u_wen_yu - 1));
   EXPECT_NEAR(u_mf / u_ergun, 1.0, 0.10);  // issue 8
   // A fluidized bed's pressure drop is its buoyant weight per area (Kunii & Levenspiel 1991, ch.
@@ -248,10 +265,10 @@ TEST_P(MinimumFluidisation, PressureDropSweepGivesErgunsMinimumFluidisationVeloc
   EXPECT_NEAR(fluidised / weight, 1.0, 0.05);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, MinimumFluidisation, testing::Values(Model::a, Model::b),
-                         [](const auto& info) {
-                           return std::string(info.param == Model::a ? "A" : "B");
-                         });
+INSTANTIATE_TEST_SUITE_P(Models, MinimumFluidisation,
+                         testing::Values(Form{Model::a}, Form{Model::b},
+                                         Form{Model::a, PressureForce::kernel}),
+                         [](const auto& info) { return info.param.name(); });
 
 }  // namespace
 }  // namespace shapeflow::coupling

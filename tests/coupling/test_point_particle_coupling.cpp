@@ -187,7 +187,7 @@ std::vector<Vec3> random_bed(unsigned seed) {
   return x;
 }
 
-BedRun bed_run(MPI_Comm comm, const std::vector<Vec3>& x, Model model) {
+BedRun bed_run(MPI_Comm comm, const std::vector<Vec3>& x, test::MomentumForm form) {
   flow::Boundaries sides = flow::Boundaries::all_periodic();
   sides.side[1][0] = flow::BoundaryCondition::inflow(Vec3(0, 1.0, 0));
   sides.side[1][1] = flow::BoundaryCondition::outflow(Vec3(0, 1.0, 0));
@@ -217,8 +217,10 @@ BedRun bed_run(MPI_Comm comm, const std::vector<Vec3>& x, Model model) {
       FluidProperties{1.2, 1.8e-5}, false, correlations::make_voidage_law("di-felice1994"))};
   PointParticleCoupling coupling(flow, *dem, models, CouplingMode::four_way,
                                  make_interpolation("trilinear"), 1.2, 0.0);
-  coupling.enable_volume_averaging(
-      {.kernel_half_width = 0.004, .minimum_voidage = 0.2, .model = model});
+  coupling.enable_volume_averaging({.kernel_half_width = 0.004,
+                                    .minimum_voidage = 0.2,
+                                    .model = form.model,
+                                    .pressure_force = form.pressure_force});
   for (int n = 0; n < 25; ++n) coupling.step();
   run.positions.assign(x.size(), Vec3::Zero());  // summed over the grid's ranks
   for (std::size_t i = 0; i < dem->particles.size(); ++i)
@@ -227,8 +229,9 @@ BedRun bed_run(MPI_Comm comm, const std::vector<Vec3>& x, Model model) {
   return run;
 }
 
-// Zhou et al. 2010's model A and model B.
-class VolumeAveragedBed : public testing::TestWithParam<Model> {};
+// Zhou et al. 2010's model A (its pressure-gradient force interpolated, and through the kernel:
+// coupling/kernel_pressure_gradient.hpp) and model B.
+class VolumeAveragedBed : public testing::TestWithParam<test::MomentumForm> {};
 
 TEST_P(VolumeAveragedBed, FourWayIsTheSameOnEveryNumberOfRanks) {
   PetscOptionsSetValue(nullptr, "-poisson_ksp_rtol", "1e-10");
@@ -260,7 +263,7 @@ TEST_P(VolumeAveragedBed, FourWayIsTheSameOnEveryNumberOfRanks) {
   std::printf(
       "bed of 150, model %s: particles moved up to %.2e m, split and whole apart by %.1e m; the "
       "gas by %.1e of %.2f m/s; continuity residual %.1e 1/s\n",
-      GetParam() == Model::a ? "A" : "B", moved, apart, worst, scale,
+      GetParam().name().c_str(), moved, apart, worst, scale,
       split.flow->largest_continuity_residual());
   EXPECT_GT(moved, 1e-5);           // the bed did move
   EXPECT_LT(apart, 1e-9 * 1.5e-3);  // to the pressure solve's tolerance
@@ -269,17 +272,18 @@ TEST_P(VolumeAveragedBed, FourWayIsTheSameOnEveryNumberOfRanks) {
   EXPECT_LT(split.flow->largest_continuity_residual(), 1e-6 * scale / 2e-3);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, VolumeAveragedBed, testing::Values(Model::a, Model::b),
-                         [](const auto& info) {
-                           return std::string(info.param == Model::a ? "A" : "B");
-                         });
+INSTANTIATE_TEST_SUITE_P(Models, VolumeAveragedBed,
+                         testing::Values(test::MomentumForm{Model::a}, test::MomentumForm{Model::b},
+                                         test::MomentumForm{Model::a, PressureForce::kernel}),
+                         [](const auto& info) { return info.param.name(); });
 
 // The two forms differ where the flow is not uniform: the switch reaches the run (the particles'
 // paths part), and model B keeps the same bed (the particles' largest displacement within a
 // quarter of model A's).
 TEST(VolumeAveragedBedModels, ModelBMovesTheBedDifferentlyButAlike) {
   const std::vector<Vec3> x = random_bed(3);
-  const BedRun a = bed_run(MPI_COMM_WORLD, x, Model::a), b = bed_run(MPI_COMM_WORLD, x, Model::b);
+  const BedRun a = bed_run(MPI_COMM_WORLD, x, {Model::a}),
+               b = bed_run(MPI_COMM_WORLD, x, {Model::b});
   double moved_a = 0, moved_b = 0, apart = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     moved_a = std::max(moved_a, (a.positions[i] - x[i]).norm());

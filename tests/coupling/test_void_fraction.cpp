@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "core/error.hpp"
 #include "core/shapes/primitives.hpp"
@@ -37,33 +36,7 @@ double widest_cell(const flow::StaggeredGrid& grid) {
   return widest;
 }
 
-// Spheres and spheroid clumps everywhere, many within a kernel of a wall or a periodic side; every
-// rank draws the same and adds those in its cells.
-struct Scatter {
-  dem::ParticleType sphere = dem::make_particle_type("s", Sphere(1e-3), 1, 2500, 0);
-  dem::ParticleType rod =
-      dem::make_particle_type("rod", Spheroid::from_d_eq(2e-3, 3.0), 8, 2500, 0);
-  double volume = 0;  // of all particles, over all ranks
-  // Calls visit(type, x, q) for each particle in this rank's cells (every one if `all`).
-  template <class Visit>
-  void for_each(const flow::StaggeredGrid& grid, bool all, Visit visit) {
-    std::mt19937 random(11);
-    std::uniform_real_distribution<double> u(0, 1);
-    volume = 0;
-    for (int n = 0; n < 400; ++n) {
-      const Vec3 x(0.08 * u(random), 0.001 + 0.058 * u(random), 0.05 * u(random));
-      const Quat q(Eigen::AngleAxisd(6 * u(random), Vec3(u(random), u(random), 1).normalized()));
-      const dem::ParticleType& t = n % 4 == 0 ? rod : sphere;
-      volume += t.mass / t.density;
-      if (all || in_my_cells(grid, x)) visit(t, x, q);
-    }
-  }
-  void add_to(VoidFraction& field, const flow::StaggeredGrid& grid, bool all = false) {
-    for_each(grid, all, [&](const dem::ParticleType& t, const Vec3& x, const Quat& q) {
-      field.add_particle(t, x, q);
-    });
-  }
-};
+using Scatter = test::ParticleScatter;
 
 TEST(VoidFraction, TotalIsTheParticlesVolumeNextToWallsAndAcrossPeriodicSides) {
   const auto grid = bed_grid(MPI_COMM_WORLD);
@@ -139,8 +112,8 @@ TEST(VoidFraction, RefusesKernelsNarrowerThanACellOrWiderThanTheGhosts) {
 // The kernel's transpose (kernel_mean): summed over the particles, V_p times the mean of a cell
 // field over each particle's kernel is sum_c (1 - eps_c) V_c f_c, to rounding, next to walls and
 // across periodic sides, on every number of ranks: the identity that makes a pressure-gradient
-// force taken through the kernel conservative against the gas's -eps grad p (docs/coupling.md,
-// "Tried, not landed").
+// force taken through the kernel conservative against the gas's -eps grad p
+// (coupling/kernel_pressure_gradient.hpp).
 TEST(VoidFraction, KernelMeanIsTheTransposeOfTheSpread) {
   const auto grid = bed_grid(MPI_COMM_WORLD);
   VoidFraction field(grid, widest_cell(grid));
