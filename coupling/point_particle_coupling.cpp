@@ -156,8 +156,7 @@ void PointParticleCoupling::step() {
     // The fluid at t^n (its voidage too), frozen over the step.
     const GridFluid fluid(flow_, *scheme_, density_, flow_.voidage());
     std::unique_ptr<const KernelPressureGradient> kernel_gradient;
-    if (void_fraction_ && load_form_ == LoadForm::model_a &&
-        pressure_force_ == PressureForce::kernel)
+    if (void_fraction_ && pressure_force_ == PressureForce::kernel)  // model A's alone
       kernel_gradient = std::make_unique<const KernelPressureGradient>(
           flow_.grid(), flow_.pressure_field(), density_, *void_fraction_);
     if (two_way) source_.clear();

@@ -150,13 +150,26 @@ void VoidFraction::add_sphere(const Vec3& x, double volume) {
             volume * w[0].w[std::size_t(i)] * w[1].w[std::size_t(j)] * w[2].w[std::size_t(k)];
 }
 
-void VoidFraction::add_particle(const dem::ParticleType& type, const Vec3& x, const Quat& q) {
-  if (type.is_sphere) return add_sphere(x, type.mass / type.density);
+namespace {
+// Calls visit(centre, part, whole) for each sphere of a particle of `type` at x, orientation q:
+// its share of the particle's volume is part / whole (the spheres' own volumes, as r^3 over the
+// sum of r^3); a sphere is one of share 1 / 1. The spread and its transpose both go through here,
+// so their weights are the same.
+template <class Visit>
+void for_each_sphere(const dem::ParticleType& type, const Vec3& x, const Quat& q, Visit visit) {
+  if (type.is_sphere) return visit(x, 1.0, 1.0);
   double spheres = 0;
   for (const auto& s : type.spheres) spheres += s.radius * s.radius * s.radius;
-  const double volume = type.mass / type.density;
   for (const auto& s : type.spheres)
-    add_sphere(x + q * s.centre, volume * s.radius * s.radius * s.radius / spheres);
+    visit(x + q * s.centre, s.radius * s.radius * s.radius, spheres);
+}
+}  // namespace
+
+void VoidFraction::add_particle(const dem::ParticleType& type, const Vec3& x, const Quat& q) {
+  const double volume = type.mass / type.density;
+  for_each_sphere(type, x, q, [&](const Vec3& centre, double part, double whole) {
+    add_sphere(centre, volume * part / whole);
+  });
 }
 
 void VoidFraction::add_sphere_means(const Vec3& x, double scale,
@@ -178,15 +191,9 @@ std::array<double, N> VoidFraction::particle_means(
     const dem::ParticleType& type, const Vec3& x, const Quat& q,
     const std::array<const flow::LocalField*, N>& fields) const {
   std::array<double, N> means{};
-  if (type.is_sphere) {
-    add_sphere_means(x, 1.0, fields.data(), N, means.data());
-    return means;
-  }
-  double spheres = 0;
-  for (const auto& s : type.spheres) spheres += s.radius * s.radius * s.radius;
-  for (const auto& s : type.spheres)  // each sphere's share of the volume, as add_particle's
-    add_sphere_means(x + q * s.centre, s.radius * s.radius * s.radius / spheres, fields.data(), N,
-                     means.data());
+  for_each_sphere(type, x, q, [&](const Vec3& centre, double part, double whole) {
+    add_sphere_means(centre, part / whole, fields.data(), N, means.data());
+  });
   return means;
 }
 

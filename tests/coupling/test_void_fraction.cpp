@@ -38,12 +38,20 @@ double widest_cell(const flow::StaggeredGrid& grid) {
 
 using Scatter = test::ParticleScatter;
 
-TEST(VoidFraction, TotalIsTheParticlesVolumeNextToWallsAndAcrossPeriodicSides) {
-  const auto grid = bed_grid(MPI_COMM_WORLD);
-  VoidFraction field(grid, widest_cell(grid));
+// The scatter's particles spread over the bed's grid by a kernel of the widest cell's half-width.
+struct ScatteredField {
+  flow::StaggeredGrid grid = bed_grid(MPI_COMM_WORLD);
+  VoidFraction field{grid, widest_cell(grid)};
   Scatter scatter;
-  scatter.add_to(field, grid);
-  field.assemble();
+  ScatteredField() {
+    scatter.add_to(field, grid);
+    field.assemble();
+  }
+};
+
+TEST(VoidFraction, TotalIsTheParticlesVolumeNextToWallsAndAcrossPeriodicSides) {
+  const ScatteredField scattered;
+  const auto& [grid, field, scatter] = scattered;
   const double total = field.total_solid_volume();
   std::printf("solid volume %.15e m^3 against the particles' %.15e (%.1e)\n", total, scatter.volume,
               total / scatter.volume - 1);
@@ -115,11 +123,8 @@ TEST(VoidFraction, RefusesKernelsNarrowerThanACellOrWiderThanTheGhosts) {
 // force taken through the kernel conservative against the gas's -eps grad p
 // (coupling/kernel_pressure_gradient.hpp).
 TEST(VoidFraction, KernelMeanIsTheTransposeOfTheSpread) {
-  const auto grid = bed_grid(MPI_COMM_WORLD);
-  VoidFraction field(grid, widest_cell(grid));
-  Scatter scatter;
-  scatter.add_to(field, grid);
-  field.assemble();
+  ScatteredField scattered;
+  auto& [grid, field, scatter] = scattered;
   ASSERT_EQ(field.clamped(), 0);  // a held cell breaks the identity
   PetscVecHandle f;
   PETSC_CHECK(DMCreateGlobalVector(grid.dm(), f.out()));
